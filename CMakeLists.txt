@@ -28,7 +28,7 @@ pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 # OpenImageIO (PNG writing, image reading): Debian's CMake package file for it lists
 # the programs of openimageio-tools as imported targets and fails without them; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-# FreeType draws legend text (io/picture_text.h says why not through OIIO 2.4's render_text).
+# FreeType draws legend text (picture_io/picture_text.h says why not through OIIO 2.4's render_text).
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
 # Where the shipped data (OCIO config, example scenes, IES files) lives in a source checkout.
@@ -41,7 +41,8 @@ add_subdirectory(spectral)
 add_subdirectory(geometry)
 add_subdirectory(materials)
 add_subdirectory(transport)
-add_subdirectory(io)
+add_subdirectory(picture_io)
+add_subdirectory(scene_io)
 add_subdirectory(validation)
 add_subdirectory(app)
 if(BUILD_TESTING)

@@ -2,7 +2,7 @@
 // (SPEC.md sections 2 and 6): the scene's sensors (and camera) re-evaluated with every light's
 // spectrum replaced by each Si in turn, each light keeping the amount it has as written: radiant
 // power (equal W, the default), luminous flux (lm), melanopic radiant power (melanopic, hence
-// also its melanopic EDI) or photosynthetic photon flux (ppf); io/scene_spectra.h scales.
+// also its melanopic EDI) or photosynthetic photon flux (ppf); scene_io/scene_spectra.h scales.
 // Prints every sensor's mean in W/m2, lx, melanopic EDI (lx), PPFD (umol/m2/s) and scotopic lx
 // (radiance sensors: W/m2/sr, cd/m2, melanopic EDL, PPF radiance, scotopic cd/m2) and each one's
 // ratio to S1, or the candela-compare/1 JSON: the runs' sensors as in section 5, and per run
@@ -25,9 +25,9 @@
 #include "app/commands.h"
 #include "app/scene_run.h"
 #include "app/spectrum_argument.h"
-#include "io/display_picture.h"
-#include "io/scene_spectra.h"
-#include "io/sensor_json.h"
+#include "picture_io/display_picture.h"
+#include "scene_io/scene_spectra.h"
+#include "picture_io/sensor_json.h"
 #include "spectral/error.h"
 #include "spectral/human_response.h"
 
@@ -37,7 +37,7 @@ namespace {
 struct CompareCommand {
     std::string scene;
     std::string spectra;
-    std::string equal = "W";  // io/scene_spectra.h: W, lm, melanopic, ppf
+    std::string equal = "W";  // scene_io/scene_spectra.h: W, lm, melanopic, ppf
     bool json = false;
     RunOverrides run;
 };

@@ -1,8 +1,8 @@
 // `candela convert IN.exr --to WHAT -o OUT [options]` (SPEC.md section 2): a spectral OpenEXR
 // (ours, pbrt-v4's spectral film, the Fichet et al. samples) to radiance, luminance, XYZ, CIELAB,
 // an OCIO-managed RGB picture or a false-colour luminance map. The spectral integrals are
-// io/image_colorimetry.h's (each channel the mean over its bin); pictures go through
-// io/ocio_config.h. A sensor JSON converts to a false-colour map of one grid in lx, W/m2,
+// picture_io/image_colorimetry.h's (each channel the mean over its bin); pictures go through
+// picture_io/ocio_config.h. A sensor JSON converts to a false-colour map of one grid in lx, W/m2,
 // melanopic EDI lx, PPFD or scotopic lx (SPEC.md section 6). Every output is written atomically:
 // on an error no file is left behind.
 #include <CLI/CLI.hpp>
@@ -15,12 +15,12 @@
 #include <optional>
 
 #include "app/commands.h"
-#include "io/falsecolor.h"
-#include "io/image_colorimetry.h"
-#include "io/lux_map.h"
-#include "io/ocio_config.h"
-#include "io/png_writer.h"
-#include "io/spectral_exr.h"
+#include "picture_io/falsecolor.h"
+#include "picture_io/image_colorimetry.h"
+#include "picture_io/lux_map.h"
+#include "picture_io/ocio_config.h"
+#include "picture_io/png_writer.h"
+#include "picture_io/spectral_exr.h"
 #include "spectral/chromatic_adaptation.h"
 #include "spectral/error.h"
 #include "spectral/lab.h"

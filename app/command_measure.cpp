@@ -6,7 +6,7 @@
 
 #include "app/commands.h"
 #include "app/scene_run.h"
-#include "io/sensor_json.h"
+#include "picture_io/sensor_json.h"
 #include "spectral/error.h"
 
 namespace candela {

@@ -2,8 +2,8 @@
 // --view V] [--white-balance] [--tolerance DE] [--report DIR]` (SPEC.md section 7): the 24
 // ColorChecker Classic patches, lit by the illuminant, through the OCIO config, decoded by
 // Candela's own definition of the target and compared with their CIE colorimetry
-// (io/pipeline_check.h). Prints one line per patch, the findings and a verdict; with --report
-// writes DIR/report.json and DIR/report.html (io/pipeline_report.h). Exit 0 when the max Delta
+// (picture_io/pipeline_check.h). Prints one line per patch, the findings and a verdict; with --report
+// writes DIR/report.json and DIR/report.html (picture_io/pipeline_report.h). Exit 0 when the max Delta
 // E00 over the in-gamut patches is under --tolerance, 1 otherwise, 2 on bad input (before any
 // file is written).
 #include <CLI/CLI.hpp>
@@ -12,8 +12,8 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "io/pipeline_check.h"
-#include "io/pipeline_report.h"
+#include "picture_io/pipeline_check.h"
+#include "picture_io/pipeline_report.h"
 
 namespace candela {
 namespace {

@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "io/pipeline_report.h"
+#include "picture_io/pipeline_report.h"
 #include "validation/cases.h"
 #include "validation/report.h"
 #include "validation/run.h"

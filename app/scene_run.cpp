@@ -3,7 +3,7 @@
 #include <utility>
 
 #include "app/progress.h"
-#include "io/film_image.h"
+#include "picture_io/film_image.h"
 #include "spectral/error.h"
 
 namespace candela {

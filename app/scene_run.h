@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "io/scene_loader.h"
-#include "io/spectral_image.h"
+#include "scene_io/scene_loader.h"
+#include "picture_io/spectral_image.h"
 #include "transport/renderer.h"
 #include "transport/sensor.h"
 

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "app/scene_run.h"
-#include "io/scene_loader.h"
+#include "scene_io/scene_loader.h"
 #include "transport/renderer.h"
 
 using namespace candela;

@@ -1,4 +1,4 @@
-// Writing speed and size of a large spectral EXR (io/spectral_exr.h) for each lossless
+// Writing speed and size of a large spectral EXR (picture_io/spectral_exr.h) for each lossless
 // compression OpenEXR offers, scanlines and tiles, on a synthetic image shaped like a render:
 // 1920x1080 pixels, 1 nm bins over 360-830 nm (470 bins, SpectralBinning's count), the eight
 // planes a render adds. Never asserted anywhere; the writer's default was chosen from this table.
@@ -33,8 +33,8 @@
 #include <thread>
 #include <vector>
 
-#include "io/spectral_exr.h"
-#include "io/spectral_image.h"
+#include "picture_io/spectral_exr.h"
+#include "picture_io/spectral_image.h"
 #include "transport/spectral_estimator.h"
 
 using namespace candela;

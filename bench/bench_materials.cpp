@@ -13,7 +13,7 @@
 #include <string>
 
 #include "app/scene_run.h"
-#include "io/scene_loader.h"
+#include "scene_io/scene_loader.h"
 #include "transport/renderer.h"
 
 using namespace candela;

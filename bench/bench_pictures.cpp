@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "io/display_picture.h"
-#include "io/falsecolor.h"
-#include "io/lux_map.h"
-#include "io/png_writer.h"
-#include "io/spectral_exr.h"
+#include "picture_io/display_picture.h"
+#include "picture_io/falsecolor.h"
+#include "picture_io/lux_map.h"
+#include "picture_io/png_writer.h"
+#include "picture_io/spectral_exr.h"
 
 using namespace candela;
 using Clock = std::chrono::steady_clock;

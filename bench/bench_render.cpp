@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scene_loader.h"
+#include "scene_io/scene_loader.h"
 #include "transport/renderer.h"
 
 using namespace candela;

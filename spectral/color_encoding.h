@@ -17,7 +17,7 @@
 // ExponentWithLinearTransform does). XYZ here is relative (white Y = 1) and always in Candela's
 // frame, the D65 white of SPEC.md section 1: a space with another white (the ACES white, xy
 // 0.32168, 0.33767) is adapted to D65 with Bradford (chromatic_adaptation.h), the convention by
-// which Candela enters OCIO configs (io/ocio_config.h).
+// which Candela enters OCIO configs (picture_io/ocio_config.h).
 //
 // A "bounded" encoding holds code values in [0, 1]: a display, or a file with a transfer function
 // (an 8-bit texture). Scene-linear encodings are unbounded floats.

@@ -4,13 +4,13 @@ add_library(candela_catch_main OBJECT catch_main.cpp)
 target_link_libraries(candela_catch_main PUBLIC Catch2::Catch2)
 
 # Test-only helpers (writing odd EXR fixtures needs OpenEXR directly; the product keeps OpenEXR
-# inside io/spectral_exr).
+# inside picture_io/spectral_exr).
 add_library(candela_test_support STATIC support/exr_test_writer.cpp)
 target_include_directories(candela_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(candela_test_support PUBLIC candela_io PRIVATE OpenEXR::OpenEXR)
+target_link_libraries(candela_test_support PUBLIC candela_picture_io PRIVATE OpenEXR::OpenEXR)
 
 set(CANDELA_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
-foreach(lib spectral geometry materials transport io validation app)
+foreach(lib spectral geometry materials transport picture_io scene_io validation app)
   file(GLOB test_sources CONFIGURE_DEPENDS ${lib}/*.cpp)
   # catch_discover_tests splits test names at ';' (CMake's list separator), and the halves match
   # no test: such a test case would never run while ctest reports it passed. Refuse them.
@@ -23,7 +23,7 @@ foreach(lib spectral geometry materials transport io validation app)
   if(test_sources)
     add_executable(test_${lib} ${test_sources} $<TARGET_OBJECTS:candela_catch_main>)
     target_link_libraries(test_${lib} PRIVATE candela_${lib} Catch2::Catch2)
-    if(lib STREQUAL "io" OR lib STREQUAL "app")
+    if(lib MATCHES "_io$" OR lib STREQUAL "app")
       target_link_libraries(test_${lib} PRIVATE candela_test_support)
     endif()
     target_compile_definitions(test_${lib} PRIVATE

@@ -1,6 +1,6 @@
 // The angular intensity distribution of a measured luminaire: an IES LM-63 photometric web (the
 // candela table of a goniophotometer) interpolated over the sphere (SPEC.md section 3,
-// `"distribution": {"ies": "file.ies"}`). io/ies_file.h reads the file and fills PhotometricWeb;
+// `"distribution": {"ies": "file.ies"}`). scene_io/ies_file.h reads the file and fills PhotometricWeb;
 // this file knows nothing of files.
 //
 // Photometric types and their angles (LM-63-2002 section 3; IES LM-75 for the goniometers),
@@ -44,7 +44,7 @@ enum class PhotometricType { C = 1, B = 2, A = 3 };
 
 // The measured web. candela_cd[h * vertical_deg.size() + v] is the intensity (cd) at
 // (vertical_deg[v], horizontal_deg[h]): for each horizontal angle, all vertical angles, as in the
-// file, already multiplied by whatever factors the reader applies (io/ies_file.h).
+// file, already multiplied by whatever factors the reader applies (scene_io/ies_file.h).
 struct PhotometricWeb {
     PhotometricType type = PhotometricType::C;
     std::vector<double> vertical_deg;    // strictly increasing

@@ -1,6 +1,6 @@
 // The CIE 171:2006 test cases Candela supports, as scene files in data/scenes/cie171/ (run as the
 // user runs them, with the scene's own spp, seed and max_depth), against the closed forms of
-// tests/io/test_cie171.cpp; that file says which section numbers we are sure of and why our
+// tests/scene_io/test_cie171.cpp; that file says which section numbers we are sure of and why our
 // rooms are ours. Direct light of point, spot and distant sources is computed exactly (checked
 // to 1e-6); everything path traced within 4 standard errors, the window capped.
 #include <algorithm>
@@ -11,7 +11,7 @@
 #include <tuple>
 #include <vector>
 
-#include "io/scene_loader.h"
+#include "scene_io/scene_loader.h"
 #include "spectral/constants.h"
 #include "transport/sensor.h"
 #include "validation/cases.h"
@@ -264,7 +264,7 @@ std::vector<Case> cie171Cases() {
     const std::string g = "cie171";
     const std::string howell = "Howell's configuration factors (planar element to rectangle): ";
     // Sky openings: stderr sized for about 0.42 % per point (a Bernoulli trial per sample); the
-    // window is capped at 2 %, as tests/io/test_cie171.cpp explains.
+    // window is capped at 2 %, as tests/scene_io/test_cie171.cpp explains.
     const Tolerance exact = Tolerance::relative(1e-6), traced = Tolerance::statistical(0.01),
                     opening = Tolerance::statistical(0.02);
     auto file = [](const char* f) {

@@ -1,6 +1,6 @@
 // Closed forms the validation cases compare against, written out from the textbooks (cited at
 // each), independently of Candela's transport and materials code: the same formulas the tests in
-// tests/io/test_cie171.cpp and tests/transport/*.cpp use, so a case and its test agree.
+// tests/scene_io/test_cie171.cpp and tests/transport/*.cpp use, so a case and its test agree.
 #pragma once
 
 #include <complex>

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "io/atomic_file.h"
+#include "picture_io/atomic_file.h"
 #include "spectral/error.h"
 #include "validation/run.h"
 

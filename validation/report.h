@@ -19,8 +19,8 @@ struct ValidationRun;
 std::string reportJson(const ValidationRun& run);
 std::string reportHtml(const ValidationRun& run);
 
-// Both files written to temporaries first, then moved into place (io/atomic_file.h); the folder
-// must exist (prepare it with io/pipeline_report.h's preparePipelineReportFolder).
+// Both files written to temporaries first, then moved into place (picture_io/atomic_file.h); the folder
+// must exist (prepare it with picture_io/pipeline_report.h's preparePipelineReportFolder).
 void writeReport(const ValidationRun& run, const std::filesystem::path& dir);
 
 }  // namespace candela::validation

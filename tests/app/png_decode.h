@@ -1,7 +1,7 @@
 // Reading back the PNGs the `candela` binary writes, for tests: decoded through OpenImageIO by
-// io/image_file.h (the reader textures will use) and turned back into 8-bit codes; the
+// picture_io/image_file.h (the reader textures will use) and turned back into 8-bit codes; the
 // IEC 61966-2-1 sRGB transfer function both ways; and helpers that find the parts of a
-// false-colour picture (io/falsecolor.h): the map on the left, the legend panel on the right with
+// false-colour picture (picture_io/falsecolor.h): the map on the left, the legend panel on the right with
 // its bar and its anti-aliased text.
 #pragma once
 
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "io/image_file.h"
+#include "picture_io/image_file.h"
 
 namespace candela::test {
 
@@ -98,7 +98,7 @@ inline double srgbHalfStep8(double linear) {
 
 // ------------------------------------------------------------------ false-colour pictures
 
-// io/falsecolor.cpp draws the legend's text and ticks in (235, 235, 235) on a (40, 40, 40) panel
+// picture_io/falsecolor.cpp draws the legend's text and ticks in (235, 235, 235) on a (40, 40, 40) panel
 // right of the map; anti-aliased glyph edges are greys in between. A text pixel is a grey at
 // least half-way to the text colour (glyph coverage >= 1/2); the bar's viridis is never grey.
 inline bool isPanel(const std::uint8_t* c) { return c[0] == 40 && c[1] == 40 && c[2] == 40; }

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "io/spectral_exr.h"
+#include "picture_io/spectral_exr.h"
 #include "png_decode.h"
 #include "spectral/cie_tables.h"
 #include "spectral/colorimetry.h"
@@ -151,7 +151,7 @@ TEST_CASE("a reflective patch gives the CIELAB of its reflectance under D50 and 
         INFO(ill << " expected L*a*b* " << expected[0] << " " << expected[1] << " " << expected[2]);
         // The tolerance is the quadrature's: the CIE 5 nm summation behind `expected` and the
         // exact integral of the interpolated tables differ by 0.03 in b* for this patch, and
-        // storing 5 nm bin means adds as much again (see io/image_colorimetry.h).
+        // storing 5 nm bin means adds as much again (see picture_io/image_colorimetry.h).
         CHECK(p.find("L")->values[0] == Approx(expected[0]).margin(0.1));
         CHECK(p.find("a")->values[0] == Approx(expected[1]).margin(0.1));
         CHECK(p.find("b")->values[0] == Approx(expected[2]).margin(0.1));
@@ -595,7 +595,7 @@ TEST_CASE("falsecolor PNG: viridis at known luminances on log and linear scales,
           "[io][analytic]") {
     // D65 at 1, 10, 100, 1000 and 10000 cd/m2. On the log scale from 1 to 10^4 they sit at
     // t = 0, 1/4, 1/2, 3/4, 1 of the colour scale: matplotlib's viridis there is #440154,
-    // #3B528B, #21918C, #5EC962, #FDE725 (the five-colour viridis palette). io/falsecolor.cpp
+    // #3B528B, #21918C, #5EC962, #FDE725 (the five-colour viridis palette). picture_io/falsecolor.cpp
     // interpolates 9 anchors linearly in sRGB; that and 8-bit rounding stay within 2 codes.
     const std::vector<double> nits = {1, 10, 100, 1000, 10000};
     std::vector<Spectrum> spectra;

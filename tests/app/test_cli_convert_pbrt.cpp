@@ -1,7 +1,7 @@
 // `candela convert` on a file written by another program: pbrt-v4's spectral film
 // (tests/data/io/pbrt-v4_cornell_spectral.exr; tests/data/io/README.md). The expected luminance,
 // radiance and Y of every pixel are summed here from the file's bucket values (read with
-// io/spectral_exr.h, whose reading tests/io/test_spectral_exr_pbrt.cpp checks) and the CIE 1931
+// picture_io/spectral_exr.h, whose reading tests/picture_io/test_spectral_exr_pbrt.cpp checks) and the CIE 1931
 // ȳ table parsed from data/cie/ in this file, with README.md's "Reading foreign EXRs" convention:
 // each channel is the mean over a bucket reaching halfway to its neighbours.
 #include <catch2/catch.hpp>
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "app/cli_harness.h"
-#include "io/spectral_exr.h"
+#include "picture_io/spectral_exr.h"
 
 using namespace candela;
 using namespace candela::test;
@@ -123,7 +123,7 @@ TEST_CASE("convert a pbrt-v4 file: luminance, radiance and Y summed from its buc
     mean_pbrt_Y /= difference_Y.size();
     // pbrt's buckets hold ∫ȳ dλ (106.857) times the scene's radiance, so in the declared units
     // the light (Y = 16 in pbrt's RGB) reads 683.002 x 106.857 x 16 = 1.168e6 cd/m2 (the
-    // brightest of its 7 pixels, each within about 1%, tests/io/test_spectral_exr_pbrt.cpp).
+    // brightest of its 7 pixels, each within about 1%, tests/picture_io/test_spectral_exr_pbrt.cpp).
     CHECK(max_cd_m2 == Approx(kKm_lm_W * 106.857 * 16).epsilon(0.02));
     // And Candela's Y of the buckets is pbrt's own Y: the two estimates from the same wavelength
     // samples (binned means; pbrt's RGB sensor) agree within 4 standard errors of their mean

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "app/cli_harness.h"
-#include "io/spectral_exr.h"
+#include "picture_io/spectral_exr.h"
 #include "support/environment_variable.h"
 
 using namespace candela;
@@ -23,7 +23,7 @@ const fs::path kConfig = fs::path(CANDELA_TEST_DATA_DIR) / "io" / "ocio_alternat
 
 // XYZ -> linear BT.2020 RGB: the inverse of the normalised primary matrix of ITU-R BT.2020-2's
 // primaries and the D65 white (SMPTE RP 177), printed to 10 significant digits as in the config;
-// tests/io/test_ocio_config.cpp derives it from the primaries and checks the config against it.
+// tests/picture_io/test_ocio_config.cpp derives it from the primaries and checks the config against it.
 constexpr double kXyzToBt2020[3][3] = {{1.716651188, -0.3556707838, -0.2533662814},
                                        {-0.6666843518, 1.616481237, 0.01576854581},
                                        {0.01763985745, -0.04277061326, 0.9421031212}};

@@ -1,7 +1,7 @@
 // `candela render` end to end (SPEC.md sections 2, 3 and 4): runs the built binary
 // (CANDELA_BINARY) on tiny scenes (8x8 pixels, 4 spp) written to a scratch folder, then checks
 // the exit code, the files it leaves, the last stdout line, the EXR layout read back through
-// io/spectral_exr.h and the PNGs decoded by png_decode.h: the picture's pixels against the sRGB
+// picture_io/spectral_exr.h and the PNGs decoded by png_decode.h: the picture's pixels against the sRGB
 // encoding of known linear values, its exposure and the false-colour map (sensors' own spp and
 // lux maps: test_cli_sensors.cpp). Bad input must exit 2 with one message naming the file (and key path and
 // line) and leave no file behind, not even a temporary; other failures exit 1.
@@ -23,7 +23,7 @@
 #include <string>
 
 #include "cli_harness.h"
-#include "io/spectral_exr.h"
+#include "picture_io/spectral_exr.h"
 #include "png_decode.h"
 
 using namespace candela;
@@ -219,7 +219,7 @@ TEST_CASE("render without an outputs section writes SCENE.exr and .png and .sens
     CHECK(listing(dir.work) == std::set<std::string>{"project/room.json", "project/quad.obj",
                                                      "project/room.exr", "project/room.png",
                                                      "project/room.sensors.json"});
-    // The default bins are 10 nm (io/scene_loader.h).
+    // The default bins are 10 nm (scene_io/scene_loader.h).
     CHECK(readSpectralExr((dir.work / "project/room.exr").string()).binCount() == 47);
 }
 
@@ -425,14 +425,14 @@ TEST_CASE("render's false-colour map: the brightest pixel at the top colour, and
         readExrPlanes((dir.work / "dome.exr").string()).find("luminance")->values;
     const Picture fc = readPng(dir.work / "dome.fc.png");
     // The map is the camera's 16 x 16 pixels; the legend panel is on its right, and the picture
-    // at least 150 px tall for the legend (io/falsecolor.cpp).
+    // at least 150 px tall for the legend (picture_io/falsecolor.cpp).
     CHECK(mapWidth(fc) == 16);
     CHECK(fc.width > 16 + 20);
     CHECK(fc.height == 150);
     const LegendCensus legend = legendCensus(fc);
     CHECK(legend.text > 50);
     CHECK(legend.colour > 12 * 100);  // the bar: 1 em (12 px here) wide, most of the height
-    // "cd/m2" in 12 px type (the smallest, io/falsecolor.h): ascenders of c, d to the slash's
+    // "cd/m2" in 12 px type (the smallest, picture_io/falsecolor.h): ascenders of c, d to the slash's
     // tail at least 9 px, five glyphs a little over half an em wide each.
     const TextBand unit = unitText(fc);
     INFO("unit text " << unit.width << " x " << unit.height << " px");

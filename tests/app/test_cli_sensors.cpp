@@ -18,7 +18,7 @@
 #include <string>
 
 #include "cli_harness.h"
-#include "io/spectral_exr.h"
+#include "picture_io/spectral_exr.h"
 #include "png_decode.h"
 
 using namespace candela;
@@ -180,7 +180,7 @@ TEST_CASE("render writes a grid's luxmap: its cells in place, on a linear scale,
     const std::vector<double> lux = floor["illuminance_lx"].get<std::vector<double>>();
     REQUIRE(lux.size() == 12);
 
-    // io/lux_map.h: blocks of max(8, ceil(320 / nu)) = 80 px, so the map is 320 x 240, with the
+    // picture_io/lux_map.h: blocks of max(8, ceil(320 / nu)) = 80 px, so the map is 320 x 240, with the
     // legend panel on the right.
     const Picture map = readPng(dir.work / "project" / "maps" / "floor.lux.png");
     const int block = 80;

@@ -133,7 +133,7 @@ TEST_CASE("Lambert's law: distant light on a diffuse plane gives L = rho E cos(t
 TEST_CASE("inverse square and cosine: a point source gives E = I cos(theta) / d^2", "[analytic]") {
     Scene scene(visible());
     // An isotropic source of 4 pi W/nm, i.e. I = flux / 4 pi = 1 W/sr/nm (the loader's flux
-    // -> intensity step is pinned in tests/io/test_scene_loader.cpp).
+    // -> intensity step is pinned in tests/scene_io/test_scene_loader.cpp).
     const double flux_W_nm = 4 * kPi;
     scene.addLight(std::make_unique<PointLight>(Vec3(0, 3, 0),
                                                 Spectrum::constant(flux_W_nm / (4 * kPi)),

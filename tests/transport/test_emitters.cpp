@@ -172,7 +172,7 @@ TEST_CASE("flux closure: E integrated over an enclosing sphere is pi L A per emi
           "[statistical]") {
     // A Lambertian emitter of radiance L and area A emits Phi = pi L A per side (int cos dw = pi),
     // so a two-sided one emits twice that. (The scene loader's inverse, flux -> radiance, is
-    // tested through loadScene in tests/io/test_emitter_flux.cpp.) The flux through a sphere of
+    // tested through loadScene in tests/scene_io/test_emitter_flux.cpp.) The flux through a sphere of
     // radius Rs around it is 4 pi Rs^2 <E>, E measured facing inward; <E> is estimated with sensor
     // points uniform on the sphere (one sample each), an unbiased estimate of the surface integral
     // whose standard error the points give.

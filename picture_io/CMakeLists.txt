@@ -1,0 +1,11 @@
+# picture_io/: everything that writes, reads or converts pictures and results: spectral OpenEXR
+# (the only OpenEXR user), OCIO pictures (the only OpenColorIO user), PNG writing and image
+# reading through OpenImageIO, legend text through FreeType (picture_text.cpp, its only user),
+# false colour and lux maps, the pipeline check, sensor JSON, atomic file writes.
+file(GLOB sources CONFIGURE_DEPENDS *.cpp)
+add_library(candela_picture_io STATIC ${sources})
+target_include_directories(candela_picture_io PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(candela_picture_io PUBLIC CANDELA_DATA_DIR="${CANDELA_DATA_DIR}")
+target_link_libraries(candela_picture_io
+  PUBLIC candela_transport candela_geometry candela_spectral nlohmann_json::nlohmann_json
+  PRIVATE OpenEXR::OpenEXR PkgConfig::OCIO PkgConfig::OIIO PkgConfig::FREETYPE)

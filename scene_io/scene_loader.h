@@ -1,0 +1,64 @@
+// Reads a scene file (SPEC.md section 3) into a ready-to-render Scene plus the camera, sensors
+// and outputs it asks for. Every key is checked; unknown keys, wrong types and out-of-range
+// physics are InputErrors "<file>:<line>: <key.path>: <message>". Paths are relative to the
+// scene file.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene_io/scene_spectra.h"
+#include "transport/camera.h"
+#include "transport/sampler.h"
+#include "transport/scene.h"
+#include "transport/sensor.h"
+
+namespace candela {
+
+struct CameraSpec {
+    Vec3 from{0, 0, 0}, to{0, 0, -1}, up{0, 1, 0};
+    double fov_deg = 40;
+    int width = 256, height = 256;
+};
+
+struct OutputSpec {
+    std::string exr;  // resolved path, or empty
+    std::string png;
+    std::string sensors;
+    std::string falsecolor;  // false-colour luminance PNG (Candela extension)
+    double spectral_bin_nm = 10.0;
+    // Exposure of the PNG before the OCIO view, in EV (Candela extension); NaN means "auto"
+    // (log-average luminance to 18% grey). Default 0, as `candela convert --to rgb`.
+    double png_exposure_EV = 0.0;
+};
+
+struct LoadedScene {
+    std::string path;
+    SpectralSettings spectral;
+    int spp = 64;
+    // Default 64 bounces (Russian roulette ends most paths far earlier): a closed room of
+    // albedo 0.8 then loses < 1e-6 of its interreflected light. SPEC.md's example sets 16.
+    int max_depth = 64;
+    uint64_t seed = 0;
+    SamplerKind sampler = SamplerKind::Sobol;  // "render": {"sampler": ...}
+    std::optional<CameraSpec> camera;
+    std::vector<SensorSpec> sensors;
+    OutputSpec outputs;
+    std::unique_ptr<Scene> scene;
+    // Luminous flux (lm) and radiant power (W) of every light as written, for reports.
+    std::vector<std::string> light_names;
+};
+
+struct LoadOptions {
+    const SpectrumOverride* override_spectrum = nullptr;  // `candela compare`
+};
+
+LoadedScene loadScene(const std::string& path, const LoadOptions& options = {});
+// From text (tests); `source` names it in messages and `dir` resolves relative paths.
+LoadedScene loadSceneFromText(const std::string& text, const std::string& source,
+                              const std::string& dir, const LoadOptions& options = {});
+
+}  // namespace candela
