@@ -20,7 +20,6 @@ find_package(embree 3 REQUIRED)
 find_package(OpenEXR 3 REQUIRED CONFIG)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Catch2 2 REQUIRED)
 # Debian's CMake package file for OpenColorIO is broken; pkg-config is not.
@@ -28,6 +27,9 @@ pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 # OpenImageIO (PNG writing, image reading): Debian's CMake package file for it lists
 # the programs of openimageio-tools as imported targets and fails without them; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Assimp (mesh files, scene_io/mesh_file.cpp only): Debian 12's CMake config names a draco::draco
+# target it does not define; pkg-config works.
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 # FreeType draws legend text (picture_io/picture_text.h says why not through OIIO 2.4's render_text).
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 

@@ -3,4 +3,4 @@
 file(GLOB sources CONFIGURE_DEPENDS *.cpp)
 add_library(candela_geometry STATIC ${sources})
 target_include_directories(candela_geometry PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(candela_geometry PUBLIC candela_spectral PRIVATE embree tinyobjloader::tinyobjloader)
+target_link_libraries(candela_geometry PUBLIC candela_spectral PRIVATE embree)

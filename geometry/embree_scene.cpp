@@ -349,9 +349,18 @@ bool EmbreeScene::intersectDistance(const Ray& ray, double* t, unsigned* shape_i
 }
 
 bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
-    double t_float;
-    unsigned id, prim;
-    if (!intersectDistance(ray, &t_float, &id, &prim)) return false;
+    if (!impl_->committed) throw std::logic_error("EmbreeScene: intersect before commit()");
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh;
+    rh.ray = toEmbree(ray);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(impl_->scene, &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    const double t_float = rh.ray.tfar;
+    const unsigned id = rh.hit.geomID, prim = rh.hit.primID;
     const Shape& shape = *impl_->shapes[id];
     const AnalyticPrim* a = impl_->analytic[id].get();
     const Vec3& o = ray.origin;
@@ -391,6 +400,8 @@ bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
     hit->normal = shape.normalAt(hit->point, prim);
     hit->shape_id = id;
     hit->prim_id = prim;
+    hit->b1 = rh.hit.u;
+    hit->b2 = rh.hit.v;
     return true;
 }
 

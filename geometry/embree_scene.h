@@ -19,6 +19,7 @@ struct SurfaceHit {
     Vec3 normal;            // unit geometric normal of the shape (not flipped toward the ray)
     unsigned shape_id = 0;  // index of the shape in EmbreeScene
     unsigned prim_id = 0;
+    double b1 = 0, b2 = 0;  // Embree's barycentrics (u, v) of triangles; 0 for analytic shapes
 };
 
 class EmbreeScene {

@@ -54,6 +54,29 @@ class Mesh final : public Shape {
         return t == Vec3() ? Shape::tangentAt(p, prim_id) : t;
     }
     const TriangleMesh* triangles() const override { return &mesh_; }
+    bool hasUv() const override { return !mesh_.corner_uv.empty(); }
+
+    ShadingDetail shadingAt(const Vec3&, unsigned prim_id, double b1, double b2) const override {
+        const Vec3& ng = normals_.at(prim_id);
+        ShadingDetail d{ng, 0, 0};
+        const double b0 = 1.0 - b1 - b2;
+        const size_t c = 3 * static_cast<size_t>(prim_id);
+        if (!mesh_.corner_uv.empty()) {
+            const double* uv = &mesh_.corner_uv[2 * c];
+            const double u = b0 * uv[0] + b1 * uv[2] + b2 * uv[4];
+            const double v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
+            if (std::isfinite(u) && std::isfinite(v)) d.u = u, d.v = v;
+        }
+        if (!mesh_.corner_normals.empty()) {
+            const Vec3 n = mesh_.corner_normals[c] * b0 + mesh_.corner_normals[c + 1] * b1 +
+                           mesh_.corner_normals[c + 2] * b2;
+            const double len = length(n);
+            // Corner normals that cancel (or a degenerate file) fall back to the geometric one;
+            // a shading normal is always put on the geometric normal's side.
+            if (len > 1e-12) d.normal = dot(n, ng) < 0 ? n / -len : n / len;
+        }
+        return d;
+    }
 
   private:
     TriangleMesh mesh_;
@@ -127,7 +150,20 @@ std::unique_ptr<Shape> makeMesh(TriangleMesh mesh, const std::string& what) {
                              std::to_string(mesh.positions.size()) + " vertices)");
         }
     }
-    const bool has_uv = mesh.corner_uv.size() == mesh.indices.size() * 2;
+    if (!mesh.corner_uv.empty() && mesh.corner_uv.size() != mesh.indices.size() * 2)
+        throw InputError(name + ": " + std::to_string(mesh.corner_uv.size()) +
+                         " texture coordinates for " + std::to_string(mesh.indices.size()) +
+                         " triangle corners (2 per corner expected)");
+    if (!mesh.corner_normals.empty() && mesh.corner_normals.size() != mesh.indices.size())
+        throw InputError(name + ": " + std::to_string(mesh.corner_normals.size()) +
+                         " normals for " + std::to_string(mesh.indices.size()) +
+                         " triangle corners (1 per corner expected)");
+    for (double x : mesh.corner_uv)
+        if (std::isinf(x)) throw InputError(name + ": a texture coordinate is infinite");
+    for (const Vec3& n : mesh.corner_normals)
+        if (!detail::isFinite(n)) throw InputError(name + ": a normal is not finite");
+    const bool has_uv = !mesh.corner_uv.empty();
+    const bool has_normals = !mesh.corner_normals.empty();
     TriangleMesh kept;
     kept.positions = std::move(mesh.positions);
     std::vector<Vec3> normals, tangents;
@@ -148,6 +184,13 @@ std::unique_ptr<Shape> makeMesh(TriangleMesh mesh, const std::string& what) {
                                          uv, normals.back()));
         } else {
             tangents.push_back(Vec3());
+        }
+        if (has_normals) {
+            for (size_t k = 0; k < 3; ++k) {
+                const Vec3& n = mesh.corner_normals[t + k];
+                const double len = length(n);
+                kept.corner_normals.push_back(len > 0 ? n / len : Vec3());
+            }
         }
         area += 0.5 * twice_area;
         cdf.push_back(area);

@@ -36,6 +36,9 @@ bool Shape::sphere(Vec3*, double*, bool*) const { return false; }
 Vec3 Shape::tangentAt(const Vec3& p, unsigned prim_id) const {
     return Frame::fromNormal(normalAt(p, prim_id)).s;
 }
+ShadingDetail Shape::shadingAt(const Vec3& p, unsigned prim_id, double, double) const {
+    return {normalAt(p, prim_id), 0, 0};
+}
 bool Shape::disk(Vec3*, Vec3*, double*) const { return false; }
 bool Shape::plane(Vec3*, Vec3*) const { return false; }
 

@@ -36,8 +36,20 @@ struct TriangleMesh {
     std::vector<Vec3> positions;
     std::vector<unsigned> indices;  // 3 per triangle
     // Optional texture coordinates: (u, v) of each triangle corner, 2 numbers per index, or empty.
-    // NaN marks a corner without coordinates. They give the mesh's u tangent (dp/du).
+    // NaN marks a corner without coordinates. They give the mesh's u tangent (dp/du) and the
+    // texture lookups; v grows upward in the image (OBJ, pbrt and OpenGL convention: (0, 0) is
+    // the image's lower-left corner).
     std::vector<double> corner_uv;
+    // Optional shading normals: one per index (per triangle corner), or empty. Interpolated over
+    // each triangle for the BSDF frame; the winding normal stays the geometric one.
+    std::vector<Vec3> corner_normals;
+};
+
+// What a material sees at a hit besides the geometric normal: the unit shading normal (on the
+// geometric normal's side) and the surface's texture coordinates (0, 0 without any).
+struct ShadingDetail {
+    Vec3 normal;
+    double u = 0, v = 0;
 };
 
 class Shape {
@@ -59,6 +71,12 @@ class Shape {
     // poles: the fixed rule of Frame::fromNormal (Duff et al. 2017) applied to the normal.
     // Meshes with texture coordinates: dp/du of each triangle (the Duff rule where it has none).
     virtual Vec3 tangentAt(const Vec3& p, unsigned prim_id) const;
+    // The shading normal and (u, v) at a hit from Embree's barycentrics (b1, b2): the point is
+    // (1 - b1 - b2) p0 + b1 p1 + b2 p2 of triangle prim_id. Default: the geometric normal, (0, 0).
+    // Meshes interpolate their corner normals and texture coordinates.
+    virtual ShadingDetail shadingAt(const Vec3& p, unsigned prim_id, double b1, double b2) const;
+    // True if shadingAt gives texture coordinates (a mesh with UVs), which image textures need.
+    virtual bool hasUv() const { return false; }
     // Whether the shape bounds a volume and which way its normals point: Outward for spheres and
     // for meshes whose every edge is used once in each direction (watertight, consistently wound)
     // with a positive signed volume; Inward for those wound the other way (and "inside" spheres);
@@ -77,7 +95,8 @@ class Shape {
 };
 
 // Constructors throw InputError (naming the problem) on degenerate input: zero or negative radius,
-// parallel or zero edges, zero normal, empty or malformed mesh.
+// parallel or zero edges, zero normal, empty or malformed mesh (corner_uv or corner_normals of
+// the wrong length, non-finite values).
 std::unique_ptr<Shape> makeSphere(const Vec3& center, double radius, bool inside);
 std::unique_ptr<Shape> makeRectangle(const Vec3& origin, const Vec3& edge_u, const Vec3& edge_v);
 std::unique_ptr<Shape> makeDisk(const Vec3& center, const Vec3& normal, double radius);

@@ -1,9 +1,11 @@
 # scene_io/: reading scenes into the in-memory Scene: Candela JSON (with lines), the spectra,
-# materials and amounts it names, IES LM-63 files. It uses picture_io for atomic writes and
+# materials and amounts it names, IES LM-63 files, mesh files (Assimp, mesh_file.cpp only) and
+# image textures. It uses picture_io for atomic writes and
 # image reading, never the other way round.
 file(GLOB sources CONFIGURE_DEPENDS *.cpp)
 add_library(candela_scene_io STATIC ${sources})
 target_include_directories(candela_scene_io PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(candela_scene_io
   PUBLIC candela_picture_io candela_transport candela_geometry candela_spectral
-         nlohmann_json::nlohmann_json)
+         nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::ASSIMP)

@@ -3,15 +3,17 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
 
-#include "geometry/obj_loader.h"
+#include "scene_io/file_materials.h"
 #include "scene_io/ies_file.h"
 #include "scene_io/json_document.h"
 #include "scene_io/scene_context.h"
 #include "scene_io/scene_materials.h"
+#include "scene_io/scene_meshes.h"
 #include "spectral/error.h"
 #include "transport/ies_distribution.h"
 #include "transport/intensity_distribution.h"
@@ -120,6 +122,7 @@ class Loader {
             ParsedMaterial parsed = parseMaterial(ctx_, *it, m, minNm(), maxNm());
             if (parsed.needs_closed_shape) needs_closed_.insert(it.key());
             if (parsed.needs_outward_normals) needs_outward_.insert(it.key());
+            if (parsed.needs_uv) needs_uv_.insert(it.key());
             materials_[it.key()] = out_.scene->addMaterial(std::move(parsed.material));
         }
     }
@@ -151,20 +154,6 @@ class Loader {
                                 ctx_.direction(ctx_.require(v, at, "normal"), at.key("normal")),
                                 ctx_.positive(ctx_.require(v, at, "radius"), at.key("radius")));
             }
-            if (type == "mesh") {
-                ctx_.checkKeys(v, at, {"type", "material", "emission", "file", "transform"});
-                MeshTransform t;
-                if (auto* x = ctx_.find(v, "transform")) t = transform(*x, at.key("transform"));
-                const std::string file =
-                    ctx_.resolvePath(ctx_.string(ctx_.require(v, at, "file"), at.key("file")));
-                TriangleMesh mesh;
-                try {
-                    mesh = loadObj(file, t);
-                } catch (const InputError& e) {
-                    ctx_.fail(at.key("file"), e.what());
-                }
-                return makeMesh(std::move(mesh), file);
-            }
         } catch (const InputError& e) {
             const std::string msg = e.what();
             if (msg.rfind(ctx_.doc().source() + ":", 0) == 0) throw;
@@ -174,56 +163,109 @@ class Loader {
                   "unknown shape type \"" + type + "\" (known: mesh, sphere, rectangle, disk)");
     }
 
-    MeshTransform transform(const json& v, const JsonLoc& at) {
-        ctx_.object(v, at);
-        ctx_.checkKeys(v, at, {"translate", "rotate_deg", "scale"});
-        MeshTransform t;
-        if (auto* x = ctx_.find(v, "translate")) t.translate = ctx_.vec3(*x, at.key("translate"));
-        if (auto* x = ctx_.find(v, "rotate_deg"))
-            t.rotate_deg = ctx_.vec3(*x, at.key("rotate_deg"));
-        if (auto* x = ctx_.find(v, "scale")) {
-            if (x->is_number()) {
-                const double s = ctx_.number(*x, at.key("scale"));
-                t.scale = {s, s, s};
-            } else {
-                t.scale = ctx_.vec3(*x, at.key("scale"));
-            }
-            if (t.scale.x == 0 || t.scale.y == 0 || t.scale.z == 0)
-                ctx_.fail(at.key("scale"), "scale must not be zero");
-        }
-        return t;
-    }
-
     void shapes(const json& v, const JsonLoc& at) {
         if (!v.is_array()) ctx_.fail(at, "expected an array of shapes");
         for (size_t i = 0; i < v.size(); ++i) {
             const JsonLoc s = at.index(i);
             ctx_.object(v[i], s);
             const std::string type = ctx_.string(ctx_.require(v[i], s, "type"), s.key("type"));
+            if (type == "mesh") {
+                meshShape(v[i], s);
+                continue;
+            }
             std::unique_ptr<Shape> shape = makeShape(v[i], s, type);
             const std::string mname =
                 ctx_.string(ctx_.require(v[i], s, "material"), s.key("material"));
-            auto m = materials_.find(mname);
-            if (m == materials_.end())
-                ctx_.fail(s.key("material"), "no material named \"" + mname + "\"");
-            const Shape::Closure closure = shape->closure();
-            if (needs_closed_.count(mname) && closure == Shape::Closure::Open)
-                ctx_.fail(s.key("material"),
-                          "material \"" + mname +
-                              "\" has absorption_per_m (Beer-Lambert inside), which needs a closed "
-                              "shape (a sphere or a watertight, consistently wound mesh); this " +
-                              type + " is open");
-            if (needs_outward_.count(mname) && closure == Shape::Closure::Inward)
-                ctx_.fail(s.key("material"),
-                          "material \"" + mname + "\" refracts, and this closed " + type +
-                              " has its normals pointing inward (a mesh wound clockwise seen "
-                              "from outside, or a sphere with \"inside\": true); inside and "
-                              "outside would be swapped: reverse the winding");
-            std::optional<Emission> emission;
-            if (auto* e = ctx_.find(v[i], "emission"))
-                emission = parseEmission(*e, s.key("emission"), *shape);
-            out_.scene->addShape(std::move(shape), m->second, emission);
+            addShape(std::move(shape), v[i], s, type, mname);
         }
+    }
+
+    // A named material on a shape: checks what the material needs of it, then adds it.
+    void addShape(std::unique_ptr<Shape> shape, const json& v, const JsonLoc& s,
+                  const std::string& type, const std::string& mname) {
+        auto m = materials_.find(mname);
+        if (m == materials_.end())
+            ctx_.fail(s.key("material"), "no material named \"" + mname + "\"");
+        const Shape::Closure closure = shape->closure();
+        if (needs_closed_.count(mname) && closure == Shape::Closure::Open)
+            ctx_.fail(s.key("material"),
+                      "material \"" + mname +
+                          "\" has absorption_per_m (Beer-Lambert inside), which needs a closed "
+                          "shape (a sphere or a watertight, consistently wound mesh); this " +
+                          type + " is open");
+        if (needs_outward_.count(mname) && closure == Shape::Closure::Inward)
+            ctx_.fail(s.key("material"),
+                      "material \"" + mname + "\" refracts, and this closed " + type +
+                          " has its normals pointing inward (a mesh wound clockwise seen "
+                          "from outside, or a sphere with \"inside\": true); inside and "
+                          "outside would be swapped: reverse the winding");
+        if (needs_uv_.count(mname) && !shape->hasUv())
+            ctx_.fail(s.key("material"),
+                      "material \"" + mname + "\" has an image texture, which needs texture "
+                      "coordinates; this " + type + " has none (only meshes with UVs have them)");
+        std::optional<Emission> emission;
+        if (auto* e = ctx_.find(v, "emission"))
+            emission = parseEmission(*e, s.key("emission"), *shape);
+        out_.scene->addShape(std::move(shape), m->second, emission);
+    }
+
+    std::unique_ptr<Shape> checkedMesh(TriangleMesh mesh, const std::string& what,
+                                       const JsonLoc& at) {
+        try {
+            return makeMesh(std::move(mesh), what);
+        } catch (const InputError& e) {
+            ctx_.fail(at, e.what());
+        }
+    }
+
+    // `mesh`: a file or inline arrays; with "material" one shape, without it one shape per
+    // material of the file, each mapped to Candela's (scene_io/file_materials.h).
+    void meshShape(const json& v, const JsonLoc& s) {
+        const bool named = ctx_.find(v, "material") != nullptr;
+        MeshShapeInput in = readMeshShape(ctx_, v, s, named);
+        const JsonLoc where = in.from_file ? s.key("file") : s;
+        if (named) {
+            const std::string mname = ctx_.string(v["material"], s.key("material"));
+            addShape(checkedMesh(std::move(in.file.parts[0].mesh), in.what, where), v, s, "mesh",
+                     mname);
+            return;
+        }
+        if (!in.from_file)
+            ctx_.fail(s.key("material"), "missing required key (an inline mesh has no materials of its own)");
+        if (ctx_.find(v, "emission"))
+            ctx_.fail(s.key("emission"),
+                      "\"emission\" needs \"material\"; without it the file's materials (and their "
+                      "emission, MTL Ke or glTF emissive) are used");
+        for (MeshFilePart& part : in.file.parts) {
+            const FileMaterial& fm = in.file.materials.at(part.material);
+            if (fm.assimp_default)
+                ctx_.fail(s.key("material"),
+                          "missing required key: " + in.what +
+                              " has no materials of its own, so the scene must name one");
+            MappedMaterial mapped;
+            try {
+                mapped = mapFileMaterial(fm, in.what, minNm(), maxNm(), [&](const std::string& w) {
+                    warnOnce(in.what + ": " + w);
+                });
+            } catch (const InputError& e) {
+                ctx_.fail(where, e.what());
+            }
+            std::unique_ptr<Shape> shape = checkedMesh(std::move(part.mesh), in.what, where);
+            const std::string label = "material '" + fm.name + "' of " + in.what;
+            if (mapped.parsed.needs_uv && !shape->hasUv())
+                ctx_.fail(where, label + " has a texture, but its triangles have no texture coordinates");
+            if (mapped.parsed.needs_outward_normals && shape->closure() == Shape::Closure::Inward)
+                ctx_.fail(where, label + " refracts, and its closed mesh has its normals pointing inward");
+            const Material* material = out_.scene->addMaterial(std::move(mapped.parsed.material));
+            out_.scene->addShape(std::move(shape), material, mapped.emission);
+        }
+    }
+
+    // Each distinct warning once per scene, on stderr and in LoadedScene::warnings.
+    void warnOnce(const std::string& message) {
+        if (!warned_.insert(message).second) return;
+        out_.warnings.push_back(message);
+        std::cerr << "candela: warning: " << message << "\n";
     }
 
     Emission parseEmission(const json& v, const JsonLoc& at, const Shape& shape) {
@@ -506,6 +548,8 @@ class Loader {
     std::map<std::string, const Material*> materials_;
     std::set<std::string> needs_closed_;   // materials with absorption_per_m
     std::set<std::string> needs_outward_;  // dielectrics
+    std::set<std::string> needs_uv_;       // materials with image textures
+    std::set<std::string> warned_;
 };
 
 }  // namespace

@@ -50,6 +50,9 @@ struct LoadedScene {
     std::unique_ptr<Scene> scene;
     // Luminous flux (lm) and radiant power (W) of every light as written, for reports.
     std::vector<std::string> light_names;
+    // Warnings while loading (unsupported properties of mesh-file materials, ...), each once;
+    // also printed on stderr as "candela: warning: ...".
+    std::vector<std::string> warnings;
 };
 
 struct LoadOptions {

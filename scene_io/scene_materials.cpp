@@ -4,6 +4,7 @@
 #include <optional>
 #include <sstream>
 
+#include "scene_io/image_texture.h"
 #include "scene_io/scene_spectra.h"
 #include "materials/coated_diffuse.h"
 #include "materials/conductor.h"
@@ -33,6 +34,7 @@ class MaterialReader {
         ctx_.object(v, at);
         const std::string type = ctx_.string(ctx_.require(v, at, "type"), at.key("type"));
         ParsedMaterial out;
+        needs_uv_ = false;
         if (type == "diffuse") {
             ctx_.checkKeys(v, at, {"type", "albedo"});
             out.material = std::make_unique<DiffuseMaterial>(albedo(v, at));
@@ -79,14 +81,40 @@ class MaterialReader {
                           "\" (known: diffuse, conductor, dielectric, thin_dielectric, "
                           "coated_diffuse)");
         }
+        out.needs_uv = needs_uv_;
         return out;
     }
 
   private:
     SpectrumTextureRef albedo(const json& v, const JsonLoc& at) const {
+        const json& a = ctx_.require(v, at, "albedo");
+        if (a.is_object() && ctx_.find(a, "texture")) return imageTexture(a, at.key("albedo"));
         return constantTexture(
             parseAlbedo(ctx_, ctx_.require(v, at, "albedo"), at.key("albedo"), min_nm_, max_nm_),
             min_nm_, max_nm_);
+    }
+
+    // {"texture": "file.png", "encoding": "sRGB" | "linear"} (encoding required: an 8-bit PNG
+    // is usually sRGB, an EXR linear, and a wrong guess changes every reflectance).
+    SpectrumTextureRef imageTexture(const json& v, const JsonLoc& at) const {
+        ctx_.checkKeys(v, at, {"texture", "encoding"});
+        const std::string file =
+            ctx_.resolvePath(ctx_.string(ctx_.require(v, at, "texture"), at.key("texture")));
+        const JsonLoc eat = at.key("encoding");
+        const std::string enc = ctx_.string(ctx_.require(v, at, "encoding"), eat);
+        TextureEncoding encoding = TextureEncoding::Srgb;
+        if (enc == "sRGB" || enc == "srgb")
+            encoding = TextureEncoding::Srgb;
+        else if (enc == "linear")
+            encoding = TextureEncoding::Linear;
+        else
+            ctx_.fail(eat, "unknown encoding \"" + enc + "\" (known: \"sRGB\", \"linear\")");
+        needs_uv_ = true;
+        try {
+            return loadImageTexture(file, encoding);
+        } catch (const InputError& e) {
+            ctx_.fail(at.key("texture"), e.what());
+        }
     }
 
     double unitInterval(const json& v, const JsonLoc& at) const {
@@ -242,6 +270,7 @@ class MaterialReader {
 
     const SceneContext& ctx_;
     double min_nm_, max_nm_;
+    mutable bool needs_uv_ = false;
 };
 
 }  // namespace

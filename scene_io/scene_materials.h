@@ -6,7 +6,9 @@
 //   k < 0, an index formula that is negative, zero or not finite anywhere in the scene's range,
 //   thin-film thickness <= 0.
 // absorption_per_m needs a closed shape, and a dielectric on a closed shape needs its normals
-// pointing out; the shape loader checks both (needs_closed_shape, needs_outward_normals).
+// pointing out; the shape loader checks both (needs_closed_shape, needs_outward_normals), and
+// that image textures (`"albedo": {"texture": "file.png", "encoding": "sRGB"|"linear"}`,
+// scene_io/image_texture.h) sit on meshes with texture coordinates (needs_uv).
 #pragma once
 
 #include <memory>
@@ -21,6 +23,7 @@ struct ParsedMaterial {
     bool needs_closed_shape = false;  // it has absorption_per_m (Beer-Lambert inside)
     bool needs_outward_normals =
         false;  // a refracting boundary: inside is where normals point from
+    bool needs_uv = false;  // an image texture: only on meshes with texture coordinates
 };
 
 ParsedMaterial parseMaterial(const SceneContext& ctx, const nlohmann::json& v, const JsonLoc& at,

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libembree-dev libopenexr-dev libopencolorio-dev opencolorio-tools openexr
-  catch2 libtbb-dev nlohmann-json3-dev libtinyobjloader-dev libcli11-dev
+  catch2 libtbb-dev nlohmann-json3-dev libcli11-dev
   colord-data libbenchmark-dev
   libopenimageio-dev libfreetype-dev fonts-dejavu-core
   libassimp-dev  # scene_io: meshes (PLY, glTF 2.0, OBJ with MTL, ...)

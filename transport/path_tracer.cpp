@@ -65,6 +65,16 @@ void keepHeroLane(SampledSpectrum& beta) {
     for (int i = 1; i < SampledSpectrum::N; ++i) beta[i] = 0.0f;
 }
 
+// With shading normals, a direction can be on one side of the shading frame and the other of the
+// geometric surface. Reflection (wo, wi on the same side in the shading frame) must then also
+// stay on wo's side of the geometric surface, transmission must cross it (pbrt-v3's BSDF::f
+// rule): otherwise light would leak through the surface or come from below it.
+bool sidesAgree(const Vec3& wo_local, const Vec3& wi_local, double wo_dot_ng, double wi_dot_ng) {
+    const bool shading_reflects = wo_local.z * wi_local.z > 0;
+    const bool geometric_reflects = wo_dot_ng * wi_dot_ng > 0;
+    return shading_reflects == geometric_reflects;
+}
+
 }  // namespace
 
 PathTracer::PathTracer(const Scene& scene, const PathSettings& settings)
@@ -77,19 +87,27 @@ PathTracer::Vertex PathTracer::makeVertex(const SurfaceHit& hit, const Material*
     Vertex v;
     v.p = hit.point;
     v.ng = hit.normal;
-    Vec3 n = hit.normal;
+    v.wo_dot_ng = dot(hit.normal, wo_world);
+    const Shape& shape = *scene_.shape(hit.shape_id).shape;
+    // The shading normal (interpolated corner normals of a mesh, else the geometric normal), on
+    // the geometric normal's side.
+    const ShadingDetail detail = shape.shadingAt(hit.point, hit.prim_id, hit.b1, hit.b2);
+    Vec3 n = detail.normal;
     // Opaque materials reflect on whichever side the path is; transmissive ones need to know
     // outside (+z, the geometric normal's side) from inside.
-    if (!material->transmits() && dot(n, wo_world) < 0) n = -n;
-    const Vec3 tangent = scene_.shape(hit.shape_id).shape->tangentAt(hit.point, hit.prim_id);
+    if (!material->transmits() && v.wo_dot_ng < 0) n = -n;
+    const Vec3 tangent = shape.tangentAt(hit.point, hit.prim_id);
     Vec3 s = tangent - n * dot(n, tangent);
     const double len = length(s);
     v.shading = len > 1e-9 ? Frame{s / len, cross(n, s / len), n} : Frame::fromNormal(n);
     v.material = material;
     v.at.p = hit.point;
+    v.at.u = detail.u;
+    v.at.v = detail.v;
     v.wo = v.shading.toLocal(wo_world);
     return v;
 }
+
 
 bool PathTracer::unoccluded(Ray shadow, const Vec3& wi, const SampledWavelengths* wl,
                             SampledSpectrum* t, std::vector<PaneCrossing>* panes) const {
@@ -131,6 +149,7 @@ SampledSpectrum PathTracer::directLight(const Vertex& v, const SpectrumTexture* 
         const LightSample s = light->sample(v.p, v.shading.n, wl, u.u, u.v);
         if (!(s.pdf > 0) || s.radiance.isZero()) continue;
         const Vec3 wi = v.shading.toLocal(s.wi);
+        if (!sidesAgree(v.wo, wi, v.wo_dot_ng, dot(v.ng, s.wi))) continue;
         const SampledSpectrum f = v.material->eval(v.at, v.wo, wi, wl);
         if (f.isZero()) continue;
         SampledSpectrum transmittance(1.0f);
@@ -224,6 +243,8 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
             if (!bs.valid()) return L;
         }
 
+        const Vec3 wi_world = vertex.shading.toWorld(bs.wi);
+        if (!sidesAgree(vertex.wo, bs.wi, vertex.wo_dot_ng, dot(vertex.ng, wi_world))) return L;
         beta *= bs.weight();
         if (isTransmission(bs.flags)) eta_scale *= bs.eta * bs.eta;
         if (beta.isZero()) return L;
@@ -242,7 +263,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
             if (vertex.wo.z > 0 && bs.wi.z < 0) medium = m->absorption_per_m();
             if (vertex.wo.z < 0 && bs.wi.z > 0) medium = nullptr;
         }
-        ray = spawnRay(hit.point, hit.normal, vertex.shading.toWorld(bs.wi), INFINITY);
+        ray = spawnRay(hit.point, hit.normal, wi_world, INFINITY);
         have_prev = true;
         prev_p = hit.point;
         prev_pdf = bs.pdf;

@@ -90,6 +90,10 @@ class PathTracer {
     struct Vertex {
         Vec3 p;
         Vec3 ng;        // geometric normal (offsets ray origins to the right side)
+        // dot(ng, wo) in world space: which side of the geometric surface the path is on. The
+        // shading frame (interpolated normals) may disagree; directions whose side of ng does
+        // not match the lobe the shading frame implies carry nothing (no light leaks).
+        double wo_dot_ng = 1;
         Frame shading;  // local frame of the material: z = normal as the material expects
         const Material* material;
         ShadingPoint at;

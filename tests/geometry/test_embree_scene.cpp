@@ -191,7 +191,7 @@ TEST_CASE("No self-intersection after offsetRayOrigin", "[statistical]") {
     SECTION("1 km ground mesh near the origin, points near the origin") {
         TriangleMesh m{{{-500, 0, -500}, {500, 0.01, -500}, {500, 0, 500}, {-500, -0.01, 500}},
                        {0, 2, 1, 0, 3, 2},
-                       {}};
+                       {}, {}};
         auto ground = makeMesh(m, "ground");
         CHECK(selfHits(*ground, {0.3, 1.7, 0.2}, 53, n, 1e30) == 0);
     }
@@ -245,7 +245,7 @@ TEST_CASE("occluded() agrees with intersect()", "[statistical]") {
     auto room = makeSphere({0, 0, 0}, 6, true);
     auto rect = makeRectangle({-2, -2, 2}, {4, 0, 0}, {0, 4, 0});
     auto disk = makeDisk({2, 0, 0}, {1, 0.5, 0}, 1);
-    TriangleMesh tri{{{-3, -1, -1}, {-3, 1, -1}, {-3, 0, 1}}, {0, 1, 2}, {}};
+    TriangleMesh tri{{{-3, -1, -1}, {-3, 1, -1}, {-3, 0, 1}}, {0, 1, 2}, {}, {}};
     auto mesh = makeMesh(tri, "tri");
     EmbreeScene scene;
     for (const Shape* s : {ball.get(), room.get(), rect.get(), disk.get(), mesh.get()})

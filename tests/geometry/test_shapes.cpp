@@ -266,28 +266,28 @@ TEST_CASE("Degenerate shapes throw InputError naming the problem", "[analytic]")
     requireInputError([] { makeMesh({}, "room.obj"); }, "empty");
     requireInputError(
         [] {
-            makeMesh({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 3}, {}}, "m");
+            makeMesh({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 3}, {}, {}}, "m");
         },
         "out of range");
     requireInputError(
         [] {
-            makeMesh({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1}, {}}, "m");
+            makeMesh({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1}, {}, {}}, "m");
         },
         "multiple of 3");
     requireInputError(
         [&] {
-            makeMesh({{{0, 0, 0}, {1, nan, 0}, {0, 1, 0}}, {0, 1, 2}, {}}, "m");
+            makeMesh({{{0, 0, 0}, {1, nan, 0}, {0, 1, 0}}, {0, 1, 2}, {}, {}}, "m");
         },
         "not finite");
     requireInputError(
         [] {
-            makeMesh({{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {0, 1, 2}, {}}, "m");
+            makeMesh({{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {0, 1, 2}, {}, {}}, "m");
         },
         "zero area");
 }
 
 TEST_CASE("Zero-area triangles are dropped from a mesh", "[analytic]") {
-    TriangleMesh m{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}}, {0, 1, 3, 0, 1, 2}, {}};
+    TriangleMesh m{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}}, {0, 1, 3, 0, 1, 2}, {}, {}};
     auto mesh = makeMesh(m, "m");
     CHECK(mesh->triangles()->indices.size() == 3);
     CHECK(mesh->area_m2() == Approx(0.5));
@@ -325,10 +325,10 @@ TEST_CASE("u tangents: rectangle edge_u, sphere longitude, mesh dp/du from UVs",
     // At a pole the fixed frame of the normal, still orthogonal to it.
     CHECK(std::abs(dot(sphere->tangentAt({0, 1, 0}, 0), Vec3(0, 1, 0))) < 1e-12);
     // Mesh: a triangle in the xy plane whose u runs along +y (u = y, v = -x) has tangent +y.
-    TriangleMesh tri{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2}, {0, 0, 0, -1, 1, 0}};
+    TriangleMesh tri{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2}, {0, 0, 0, -1, 1, 0}, {}};
     CHECK(near(makeMesh(tri, "uv")->tangentAt({0.2, 0.2, 0}, 0), {0, 1, 0}));
     // Without UVs, the fixed rule: orthogonal to the normal, unit.
-    TriangleMesh bare{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2}, {}};
+    TriangleMesh bare{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2}, {}, {}};
     const Vec3 t = makeMesh(bare, "bare")->tangentAt({0.2, 0.2, 0}, 0);
     CHECK(std::abs(t.z) < 1e-12);
     CHECK(length(t) == Approx(1.0));

@@ -1,13 +1,15 @@
-// OBJ loading: quads triangulated, the unit cube's area 6 and outward winding, the transform order
-// (scale, rotate x then y then z, translate), and bad files as InputError "<path>: <what>".
+// Mesh files through Assimp (scene_io/mesh_file.h). OBJ: quads triangulated, the unit cube's area
+// 6 and outward winding, the transform order (scale, rotate x then y then z, translate), and bad
+// files as InputError "<path>: <what>" (these were tinyobjloader's tests, kept unchanged).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 
 #include "geometry/embree_scene.h"
-#include "geometry/obj_loader.h"
+#include "geometry/mesh_transform.h"
 #include "geometry/shape.h"
-#include "test_util.h"
+#include "scene_io/mesh_file.h"
+#include "../geometry/test_util.h"
 
 using namespace candela;
 
@@ -15,6 +17,15 @@ namespace {
 
 std::string data(const std::string& name) {
     return std::string(CANDELA_TEST_DATA_DIR) + "/geometry/" + name;
+}
+
+// The OBJ tests' old entry point: every part of the file as one mesh.
+TriangleMesh loadObj(const std::string& path, const MeshTransform& t = {}) {
+    return mergeParts(readMeshFile(path, t));
+}
+
+MeshTransform trs(const Vec3& translate, const Vec3& rotate_deg, const Vec3& scale) {
+    return MeshTransform::fromTrs(translate, rotate_deg, scale);
 }
 
 void checkOutwardCube(const Shape& cube, const Vec3& center) {
@@ -58,30 +69,21 @@ TEST_CASE("OBJ with mixed triangles, quads, v/vt/vn and negative indices", "[ana
 
 TEST_CASE("OBJ transform: scale, then rotate x, y, z (degrees), then translate", "[analytic][io]") {
     // Scale 2 multiplies the cube's area by 4: 24 m2.
-    MeshTransform scale;
-    scale.scale = {2, 2, 2};
-    CHECK(makeMesh(loadObj(data("cube_quads.obj"), scale), "c")->area_m2() == Approx(24.0));
+    CHECK(makeMesh(loadObj(data("cube_quads.obj"), trs({0, 0, 0}, {0, 0, 0}, {2, 2, 2})), "c")
+              ->area_m2() == Approx(24.0));
 
     // triangle.obj vertex 1 is (0,1,0). Rx(90): (0,1,0) -> (0,0,1); then Ry(90): (0,0,1) ->
     // (1,0,0). The opposite order (y first) would give (0,0,1). Then translate by (10,20,30).
-    MeshTransform xf;
-    xf.rotate_deg = {90, 90, 0};
-    xf.translate = {10, 20, 30};
-    TriangleMesh m = loadObj(data("triangle.obj"), xf);
+    TriangleMesh m = loadObj(data("triangle.obj"), trs({10, 20, 30}, {90, 90, 0}, {1, 1, 1}));
     CHECK(m.positions[0].x == Approx(11.0));
     CHECK(m.positions[0].y == Approx(20.0));
     CHECK(m.positions[0].z == Approx(30.0));
     // Rz(90) maps (1,0,0) to (0,1,0) (counter-clockwise about +z).
-    MeshTransform rz;
-    rz.rotate_deg = {0, 0, 90};
-    m = loadObj(data("triangle.obj"), rz);
+    m = loadObj(data("triangle.obj"), trs({0, 0, 0}, {0, 0, 90}, {1, 1, 1}));
     CHECK(m.positions[1].x == Approx(0.0).margin(1e-12));
     CHECK(m.positions[1].y == Approx(1.0));
     // Non-uniform scale applies before rotation: scale x by 3, then Rz(90): (1,0,0) -> (0,3,0).
-    MeshTransform sr;
-    sr.scale = {3, 1, 1};
-    sr.rotate_deg = {0, 0, 90};
-    m = loadObj(data("triangle.obj"), sr);
+    m = loadObj(data("triangle.obj"), trs({0, 0, 0}, {0, 0, 90}, {3, 1, 1}));
     CHECK(m.positions[1].y == Approx(3.0));
 }
 
@@ -90,12 +92,11 @@ TEST_CASE("Bad OBJ files throw InputError naming the file and the problem", "[io
     requireInputError([] { loadObj(data("does_not_exist.obj")); }, "does_not_exist.obj");
     requireInputError([] { loadObj(data("does_not_exist.obj")); }, "cannot open");
     requireInputError([] { loadObj(data("bad_index.obj")); }, "bad_index.obj: ");
+    requireInputError([] { loadObj(data("bad_index.obj")); }, "bad_index.obj: ");
     requireInputError([] { loadObj(data("bad_index.obj")); }, "out of range");
     requireInputError([] { loadObj(data("no_faces.obj")); }, "no_faces.obj: ");
     requireInputError([] { loadObj(data("no_faces.obj")); }, "no faces");
-    MeshTransform zero;
-    zero.scale = {1, 0, 1};
-    requireInputError([&] { loadObj(data("triangle.obj"), zero); }, "scale");
+    requireInputError([&] { trs({0, 0, 0}, {0, 0, 0}, {1, 0, 1}); }, "scale");
 }
 
 TEST_CASE("OBJ texture coordinates give the mesh's u tangent", "[analytic][io]") {

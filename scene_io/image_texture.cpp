@@ -1,0 +1,156 @@
+#include "scene_io/image_texture.h"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <unordered_map>
+#include <vector>
+
+#include "picture_io/image_file.h"
+#include "spectral/color_encoding.h"
+#include "spectral/error.h"
+#include "spectral/rgb_to_spectrum.h"
+
+namespace candela {
+namespace {
+
+thread_local ImageTextureStats t_stats;
+
+struct Coefficients {
+    float c0, c1, c2;  // the sigmoid's quadratic in t (rgb_to_spectrum.h); c2 may be +-inf
+};
+
+// S(c0 t^2 + c1 t + c2) at t = (lambda - 595) / 235, in float for the lookup loop.
+inline float reflectance(const Coefficients& c, float t) {
+    if (c.c0 == 0 && c.c1 == 0 && std::isinf(c.c2)) return c.c2 > 0 ? 1.0f : 0.0f;
+    const float x = (c.c0 * t + c.c1) * t + c.c2;
+    return 0.5f + x / (2.0f * std::sqrt(1.0f + x * x));
+}
+
+class ImageTexture final : public SpectrumTexture {
+  public:
+    ImageTexture(int w, int h, std::vector<Coefficients> texels)
+        : w_(w), h_(h), texels_(std::move(texels)) {}
+
+    SampledSpectrum evaluate(const ShadingPoint& at, const SampledWavelengths& wl) const override {
+        int x[2], y[2];
+        float wx, wy;
+        footprint(at, x, y, &wx, &wy);
+        const float weight[4] = {(1 - wx) * (1 - wy), wx * (1 - wy), (1 - wx) * wy, wx * wy};
+        const Coefficients* c[4] = {&texel(x[0], y[0]), &texel(x[1], y[0]), &texel(x[0], y[1]),
+                                    &texel(x[1], y[1])};
+        SampledSpectrum out(0.0f);
+        for (int i = 0; i < SampledSpectrum::N; ++i) {
+            const float t = static_cast<float>((wl.lambda_nm(i) - kSigmoidCentre_nm) /
+                                               kSigmoidHalfWidth_nm);
+            float r = 0;
+            for (int k = 0; k < 4; ++k) r += weight[k] * reflectance(*c[k], t);
+            out[i] = r;
+        }
+        return out;
+    }
+
+    double evaluate(const ShadingPoint& at, double lambda_nm) const override {
+        int x[2], y[2];
+        float wx, wy;
+        footprint(at, x, y, &wx, &wy);
+        const double weight[4] = {(1.0 - wx) * (1 - wy), wx * (1.0 - wy), (1.0 - wx) * wy,
+                                  static_cast<double>(wx) * wy};
+        const Coefficients* c[4] = {&texel(x[0], y[0]), &texel(x[1], y[0]), &texel(x[0], y[1]),
+                                    &texel(x[1], y[1])};
+        double r = 0;
+        for (int k = 0; k < 4; ++k)
+            r += weight[k] * sigmoidReflectance({c[k]->c0, c[k]->c1, c[k]->c2}, lambda_nm);
+        return r;
+    }
+
+    bool isConstantInWavelength() const override { return false; }
+
+  private:
+    const Coefficients& texel(int x, int y) const {
+        return texels_[static_cast<size_t>(y) * w_ + x];
+    }
+    // The four texels around (u, v) (repeating) and the bilinear weights of the second ones.
+    void footprint(const ShadingPoint& at, int* x, int* y, float* wx, float* wy) const {
+        const double fx = at.u * w_ - 0.5;
+        const double fy = (1.0 - at.v) * h_ - 0.5;  // rows from the top, v upward
+        const double x0 = std::floor(fx), y0 = std::floor(fy);
+        *wx = static_cast<float>(fx - x0);
+        *wy = static_cast<float>(fy - y0);
+        auto wrap = [](double i, int n) {
+            const double m = std::fmod(i, static_cast<double>(n));
+            return static_cast<int>(m < 0 ? m + n : m) % n;
+        };
+        x[0] = wrap(x0, w_), x[1] = wrap(x0 + 1, w_);
+        y[0] = wrap(y0, h_), y[1] = wrap(y0 + 1, h_);
+    }
+
+    int w_, h_;
+    std::vector<Coefficients> texels_;
+};
+
+struct RgbKey {
+    float r, g, b;
+    bool operator==(const RgbKey& o) const { return r == o.r && g == o.g && b == o.b; }
+};
+struct RgbKeyHash {
+    size_t operator()(const RgbKey& k) const {
+        uint32_t a, b, c;
+        std::memcpy(&a, &k.r, 4), std::memcpy(&b, &k.g, 4), std::memcpy(&c, &k.b, 4);
+        return (static_cast<size_t>(a) * 0x9E3779B1u) ^ (static_cast<size_t>(b) * 0x85EBCA77u) ^
+               (static_cast<size_t>(c) * 0xC2B2AE3Du);
+    }
+};
+
+}  // namespace
+
+SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding encoding,
+                                    const std::array<double, 3>& factor) {
+    const ImageFile image = readImageFile(path);
+    if (image.width <= 0 || image.height <= 0) throw InputError(path + ": texture has no pixels");
+    if (encoding == TextureEncoding::Auto)
+        encoding = image.sample_type == "half" || image.sample_type == "float"
+                       ? TextureEncoding::Linear
+                       : TextureEncoding::Srgb;
+    std::vector<Coefficients> texels(static_cast<size_t>(image.width) * image.height);
+    std::unordered_map<RgbKey, Coefficients, RgbKeyHash> fits;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const float* px = image.at(x, y);
+            double rgb[3];
+            for (int k = 0; k < 3; ++k) {
+                const double code = px[k];
+                const double lin =
+                    encoding == TextureEncoding::Srgb ? transferToLinear(TransferFunction::Srgb, code) : code;
+                rgb[k] = lin * factor[k];
+                // 8-bit sRGB 255 decodes to 1 within rounding; keep such values, reject the rest.
+                if (rgb[k] > 1 && rgb[k] < 1 + 1e-6) rgb[k] = 1;
+                if (!(rgb[k] >= 0 && rgb[k] <= 1)) {
+                    std::ostringstream s;
+                    s << path << ": texel (" << x << ", " << y << ") from the top left has linear "
+                      << "RGB channel " << "RGB"[k] << " = " << rgb[k]
+                      << ", outside [0, 1]; a reflectance texture must stay in [0, 1] (it is "
+                         "not clamped)";
+                    throw InputError(s.str());
+                }
+            }
+            const RgbKey key{static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
+                             static_cast<float>(rgb[2])};
+            auto it = fits.find(key);
+            if (it == fits.end()) {
+                const RgbFit fit = fitSigmoidToRgb(key.r, key.g, key.b, path);
+                const SigmoidCoefficients& c = fit.coefficients;
+                it = fits.emplace(key, Coefficients{static_cast<float>(c.c0), static_cast<float>(c.c1),
+                                                    static_cast<float>(c.c2)})
+                         .first;
+            }
+            texels[static_cast<size_t>(y) * image.width + x] = it->second;
+        }
+    }
+    t_stats = {image.width, image.height, fits.size()};
+    return std::make_shared<ImageTexture>(image.width, image.height, std::move(texels));
+}
+
+ImageTextureStats lastImageTextureStats() { return t_stats; }
+
+}  // namespace candela

@@ -1,0 +1,245 @@
+// Assimp behind one file (see mesh_file.h). Assimp reports unreadable files through a null scene
+// and GetErrorString(); it has no line numbers, so errors name the file and Assimp's message.
+#include "scene_io/mesh_file.h"
+
+#include <assimp/material.h>
+#include <assimp/mesh.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/ObjMaterial.h>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "spectral/error.h"
+
+namespace candela {
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+std::optional<Rgb> color(const aiMaterial& m, const char* key, unsigned type, unsigned index) {
+    aiColor4D c;
+    if (m.Get(key, type, index, c) != AI_SUCCESS) return std::nullopt;
+    return Rgb{c.r, c.g, c.b};
+}
+
+std::optional<double> scalar(const aiMaterial& m, const char* key, unsigned type, unsigned index) {
+    ai_real x;
+    if (m.Get(key, type, index, x) != AI_SUCCESS) return std::nullopt;
+    return static_cast<double>(x);
+}
+
+std::string texture(const aiMaterial& m, aiTextureType type, const std::string& dir) {
+    aiString p;
+    if (m.GetTextureCount(type) == 0 || m.GetTexture(type, 0, &p) != AI_SUCCESS) return "";
+    std::string s = p.C_Str();
+    if (s.empty() || s[0] == '*') return s;  // embedded (glb): kept as "*N"
+    std::filesystem::path fp(s);
+    return fp.is_absolute() ? s : (std::filesystem::path(dir) / fp).string();
+}
+
+FileMaterial readMaterial(const aiMaterial& m, bool gltf, const std::string& dir) {
+    FileMaterial f;
+    f.name = m.GetName().C_Str();
+    f.assimp_default = f.name == AI_DEFAULT_MATERIAL_NAME;
+    f.gltf = gltf;
+    f.emissive = color(m, AI_MATKEY_COLOR_EMISSIVE);
+    if (gltf) {
+        f.base_color = color(m, AI_MATKEY_BASE_COLOR);
+        if (!f.base_color) f.base_color = color(m, AI_MATKEY_COLOR_DIFFUSE);
+        f.base_color_texture = texture(m, aiTextureType_BASE_COLOR, dir);
+        if (f.base_color_texture.empty())
+            f.base_color_texture = texture(m, aiTextureType_DIFFUSE, dir);
+        f.metallic = scalar(m, AI_MATKEY_METALLIC_FACTOR);
+        f.roughness = scalar(m, AI_MATKEY_ROUGHNESS_FACTOR);
+        f.transmission = scalar(m, AI_MATKEY_TRANSMISSION_FACTOR);
+        f.emissive_strength = scalar(m, AI_MATKEY_EMISSIVE_INTENSITY);
+        f.ior = scalar(m, AI_MATKEY_REFRACTI);
+        if (auto x = scalar(m, AI_MATKEY_CLEARCOAT_FACTOR); x && *x > 0)
+            f.unmapped.push_back("glTF clearcoat (KHR_materials_clearcoat)");
+        if (auto x = color(m, AI_MATKEY_SHEEN_COLOR_FACTOR); x && ((*x)[0] + (*x)[1] + (*x)[2]) > 0)
+            f.unmapped.push_back("glTF sheen (KHR_materials_sheen)");
+        if (m.GetTextureCount(aiTextureType_UNKNOWN) > 0 ||
+            m.GetTextureCount(aiTextureType_METALNESS) > 0 ||
+            m.GetTextureCount(aiTextureType_DIFFUSE_ROUGHNESS) > 0)
+            f.unmapped.push_back("glTF metallicRoughnessTexture (the factors are used)");
+        if (m.GetTextureCount(aiTextureType_TRANSMISSION) > 0)
+            f.unmapped.push_back("glTF transmissionTexture (the factor is used)");
+        if (m.GetTextureCount(aiTextureType_LIGHTMAP) > 0 ||
+            m.GetTextureCount(aiTextureType_AMBIENT_OCCLUSION) > 0)
+            f.unmapped.push_back("glTF occlusionTexture");
+    } else {
+        f.diffuse = color(m, AI_MATKEY_COLOR_DIFFUSE);
+        f.diffuse_texture = texture(m, aiTextureType_DIFFUSE, dir);
+        f.specular = color(m, AI_MATKEY_COLOR_SPECULAR);
+        f.shininess = scalar(m, AI_MATKEY_SHININESS);
+        f.ior = scalar(m, AI_MATKEY_REFRACTI);
+        f.opacity = scalar(m, AI_MATKEY_OPACITY);
+        int illum;
+        if (m.Get(AI_MATKEY_OBJ_ILLUM, illum) == AI_SUCCESS) f.illum = illum;
+        if (auto ka = color(m, AI_MATKEY_COLOR_AMBIENT); ka && ((*ka)[0] + (*ka)[1] + (*ka)[2]) > 0)
+            f.unmapped.push_back("MTL Ka (ambient colour)");
+        if (m.GetTextureCount(aiTextureType_SPECULAR) > 0)
+            f.unmapped.push_back("MTL map_Ks (the Ks colour is used)");
+        if (m.GetTextureCount(aiTextureType_SHININESS) > 0)
+            f.unmapped.push_back("MTL map_Ns (Ns is used)");
+        if (m.GetTextureCount(aiTextureType_OPACITY) > 0)
+            f.unmapped.push_back("MTL map_d (cut-out alpha)");
+        if (m.GetTextureCount(aiTextureType_AMBIENT) > 0)
+            f.unmapped.push_back("MTL map_Ka (ambient texture)");
+    }
+    if (m.GetTextureCount(aiTextureType_NORMALS) > 0 ||
+        m.GetTextureCount(aiTextureType_NORMAL_CAMERA) > 0)
+        f.unmapped.push_back("normal map");
+    if (m.GetTextureCount(aiTextureType_HEIGHT) > 0 ||
+        m.GetTextureCount(aiTextureType_DISPLACEMENT) > 0)
+        f.unmapped.push_back("bump or displacement map");
+    if (m.GetTextureCount(aiTextureType_EMISSIVE) > 0 ||
+        m.GetTextureCount(aiTextureType_EMISSION_COLOR) > 0)
+        f.unmapped.push_back("emissive texture (the emissive colour is used)");
+    return f;
+}
+
+void appendMesh(const aiMesh& in, TriangleMesh& out) {
+    const unsigned base = static_cast<unsigned>(out.positions.size());
+    for (unsigned i = 0; i < in.mNumVertices; ++i)
+        out.positions.push_back({in.mVertices[i].x, in.mVertices[i].y, in.mVertices[i].z});
+    const aiVector3D* uv = in.HasTextureCoords(0) ? in.mTextureCoords[0] : nullptr;
+    const aiVector3D* n = in.HasNormals() ? in.mNormals : nullptr;
+    for (unsigned f = 0; f < in.mNumFaces; ++f) {
+        const aiFace& face = in.mFaces[f];
+        if (face.mNumIndices != 3) continue;  // points and lines
+        for (unsigned k = 0; k < 3; ++k) {
+            const unsigned i = face.mIndices[k];
+            if (i >= in.mNumVertices)
+                throw InputError("face " + std::to_string(f) + " has vertex index " +
+                                 std::to_string(i) + " out of range (" +
+                                 std::to_string(in.mNumVertices) + " vertices)");
+            out.indices.push_back(base + i);
+            out.corner_uv.push_back(uv ? uv[i].x : NAN);
+            out.corner_uv.push_back(uv ? uv[i].y : NAN);
+            out.corner_normals.push_back(n ? Vec3{n[i].x, n[i].y, n[i].z} : Vec3());
+        }
+    }
+}
+
+// Drops per-corner arrays that hold nothing (no corner has coordinates / normals).
+void dropEmpty(TriangleMesh& m) {
+    bool any_uv = false, any_n = false;
+    for (double x : m.corner_uv) any_uv = any_uv || !std::isnan(x);
+    for (const Vec3& n : m.corner_normals) any_n = any_n || !(n == Vec3());
+    if (!any_uv) m.corner_uv.clear();
+    if (!any_n) m.corner_normals.clear();
+}
+
+// Assimp's OBJ errors carry no line; for an out-of-range face index, find the face's line (a
+// diagnostic scan: `v` lines counted, `f` corners' first numbers checked, 1-based or negative).
+int objLineOfBadFace(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    long vertices = 0;
+    for (int n = 1; std::getline(in, line); ++n) {
+        std::istringstream s(line);
+        std::string tag;
+        s >> tag;
+        if (tag == "v") ++vertices;
+        if (tag != "f") continue;
+        for (std::string corner; s >> corner;) {
+            const long i = std::strtol(corner.c_str(), nullptr, 10);
+            const long resolved = i < 0 ? vertices + 1 + i : i;
+            if (resolved < 1 || resolved > vertices) return n;
+        }
+    }
+    return 0;
+}
+
+}  // namespace
+
+MeshFile readMeshFile(const std::string& path, const MeshTransform& transform) {
+    {
+        std::ifstream probe(path, std::ios::binary);
+        if (!probe) throw InputError(path + ": cannot open mesh file");
+    }
+    Assimp::Importer importer;
+    // Keep the file's normals as they are (no generation), drop points and lines.
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
+                           aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+    const aiScene* scene = importer.ReadFile(path, flags);
+    if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
+        std::string where;
+        if (lowerExtension(path) == ".obj")
+            if (const int line = objLineOfBadFace(path)) where = " (line " + std::to_string(line) + ")";
+        throw InputError(path + ": cannot read mesh file" + where + ": " + importer.GetErrorString());
+    }
+
+    const std::string ext = lowerExtension(path);
+    const bool gltf = ext == ".gltf" || ext == ".glb";
+    const std::string dir = std::filesystem::path(path).parent_path().string();
+    MeshFile out;
+    for (unsigned i = 0; i < scene->mNumMaterials; ++i)
+        out.materials.push_back(readMaterial(*scene->mMaterials[i], gltf, dir));
+    std::map<unsigned, size_t> part_of_material;
+    try {
+        for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+            const aiMesh& m = *scene->mMeshes[i];
+            if (!(m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+            auto [it, added] = part_of_material.emplace(m.mMaterialIndex, out.parts.size());
+            if (added) out.parts.push_back({TriangleMesh{}, m.mMaterialIndex});
+            appendMesh(m, out.parts[it->second].mesh);
+        }
+    } catch (const InputError& e) {
+        throw InputError(path + ": malformed mesh file: " + e.what());
+    }
+    size_t triangles = 0;
+    for (MeshFilePart& p : out.parts) {
+        for (const Vec3& v : p.mesh.positions)
+            if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+                throw InputError(path + ": malformed mesh file: a vertex is not finite");
+        dropEmpty(p.mesh);
+        applyTransform(p.mesh, transform);
+        triangles += p.mesh.indices.size() / 3;
+    }
+    if (triangles == 0) throw InputError(path + ": mesh file has no triangles (no faces)");
+    return out;
+}
+
+TriangleMesh mergeParts(const MeshFile& file) {
+    TriangleMesh all;
+    bool any_uv = false, any_n = false;
+    for (const MeshFilePart& p : file.parts) {
+        any_uv = any_uv || !p.mesh.corner_uv.empty();
+        any_n = any_n || !p.mesh.corner_normals.empty();
+    }
+    for (const MeshFilePart& p : file.parts) {
+        const unsigned base = static_cast<unsigned>(all.positions.size());
+        all.positions.insert(all.positions.end(), p.mesh.positions.begin(), p.mesh.positions.end());
+        for (unsigned i : p.mesh.indices) all.indices.push_back(base + i);
+        if (any_uv) {
+            if (p.mesh.corner_uv.empty())
+                all.corner_uv.insert(all.corner_uv.end(), 2 * p.mesh.indices.size(), NAN);
+            else
+                all.corner_uv.insert(all.corner_uv.end(), p.mesh.corner_uv.begin(),
+                                     p.mesh.corner_uv.end());
+        }
+        if (any_n) {
+            if (p.mesh.corner_normals.empty())
+                all.corner_normals.insert(all.corner_normals.end(), p.mesh.indices.size(), Vec3());
+            else
+                all.corner_normals.insert(all.corner_normals.end(), p.mesh.corner_normals.begin(),
+                                          p.mesh.corner_normals.end());
+        }
+    }
+    return all;
+}
+
+}  // namespace candela
