@@ -10,6 +10,8 @@
 #include <assimp/Importer.hpp>
 #include <assimp/ObjMaterial.h>
 #include <cmath>
+#include <cstring>
+#include <nlohmann/json.hpp>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -162,6 +164,74 @@ int objLineOfBadFace(const std::string& path) {
     return 0;
 }
 
+// The glTF JSON (a .gltf file, or a .glb's first chunk), or null if it cannot be read.
+nlohmann::json gltfJson(const std::string& path, bool binary) {
+    std::ifstream in(path, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (binary) {
+        // 12-byte header, then chunk 0: uint32 length, uint32 type "JSON", the text.
+        if (text.size() < 20) return nullptr;
+        uint32_t length = 0;
+        std::memcpy(&length, text.data() + 12, 4);
+        if (text.compare(16, 4, "JSON") != 0 || 20 + static_cast<size_t>(length) > text.size())
+            return nullptr;
+        text = text.substr(20, length);
+    }
+    return nlohmann::json::parse(text, nullptr, false);
+}
+
+// Assimp 5.2 does not read KHR_materials_emissive_strength: take it from the JSON (Assimp keeps
+// glTF's material order, materials[i] -> aiScene::mMaterials[i]).
+void gltfEmissiveStrength(const std::string& path, bool binary, std::vector<FileMaterial>& mats) {
+    const nlohmann::json doc = gltfJson(path, binary);
+    if (!doc.is_object() || !doc.contains("materials") || !doc["materials"].is_array()) return;
+    const nlohmann::json& list = doc["materials"];
+    for (size_t i = 0; i < list.size() && i < mats.size(); ++i) {
+        const nlohmann::json* m = &list[i];
+        for (const char* k : {"extensions", "KHR_materials_emissive_strength", "emissiveStrength"}) {
+            if (!m->is_object() || !m->contains(k)) {
+                m = nullptr;
+                break;
+            }
+            m = &(*m)[k];
+        }
+        if (m && m->is_number() && !mats[i].emissive_strength)
+            mats[i].emissive_strength = m->get<double>();
+    }
+}
+
+// Assimp's PLY reader accepts an ASCII file whose element counts exceed its data (it reads face
+// lines as vertices). Check the header's counts against the lines that follow it.
+void checkAsciiPlyCounts(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    long expected = 0;
+    bool ascii = false;
+    while (std::getline(in, line)) {
+        std::istringstream s(line);
+        std::string word;
+        s >> word;
+        if (word == "format") {
+            s >> word;
+            ascii = word == "ascii";
+        } else if (word == "element") {
+            long n = 0;
+            s >> word >> n;
+            expected += n;
+        } else if (word == "end_header") {
+            break;
+        }
+    }
+    if (!ascii) return;
+    long lines = 0;
+    while (std::getline(in, line))
+        if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
+    if (lines != expected)
+        throw InputError(path + ": malformed PLY: the header's elements need " +
+                         std::to_string(expected) + " data lines, the file has " +
+                         std::to_string(lines));
+}
+
 }  // namespace
 
 MeshFile readMeshFile(const std::string& path, const MeshTransform& transform) {
@@ -169,6 +239,8 @@ MeshFile readMeshFile(const std::string& path, const MeshTransform& transform) {
         std::ifstream probe(path, std::ios::binary);
         if (!probe) throw InputError(path + ": cannot open mesh file");
     }
+    const std::string ext = lowerExtension(path);
+    if (ext == ".ply") checkAsciiPlyCounts(path);
     Assimp::Importer importer;
     // Keep the file's normals as they are (no generation), drop points and lines.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -182,12 +254,15 @@ MeshFile readMeshFile(const std::string& path, const MeshTransform& transform) {
         throw InputError(path + ": cannot read mesh file" + where + ": " + importer.GetErrorString());
     }
 
-    const std::string ext = lowerExtension(path);
     const bool gltf = ext == ".gltf" || ext == ".glb";
     const std::string dir = std::filesystem::path(path).parent_path().string();
     MeshFile out;
     for (unsigned i = 0; i < scene->mNumMaterials; ++i)
         out.materials.push_back(readMaterial(*scene->mMaterials[i], gltf, dir));
+    if (gltf) gltfEmissiveStrength(path, ext == ".glb", out.materials);
+    // PLY and STL have no materials; Assimp gives them a nameless stand-in.
+    if (ext == ".ply" || ext == ".stl")
+        for (FileMaterial& m : out.materials) m.assimp_default = true;
     std::map<unsigned, size_t> part_of_material;
     try {
         for (unsigned i = 0; i < scene->mNumMeshes; ++i) {

@@ -1,0 +1,155 @@
+// Mesh formats through Assimp (scene_io/mesh_file.h): a glTF 2.0 quad (.gltf + .bin, and with an
+// embedded base64 buffer) and a PLY square (ASCII and binary little-endian) load with the
+// triangle count, bounds, normals and UVs the files state (tests/data/scene_io/make_fixtures.py
+// writes them; every expected number below is read off that script), and malformed files are
+// InputErrors naming the file.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "../geometry/test_util.h"
+#include "scene_io/mesh_file.h"
+
+using namespace candela;
+using candela::test::requireInputError;
+
+namespace {
+
+std::string data(const std::string& name) {
+    return std::string(CANDELA_TEST_DATA_DIR) + "/scene_io/" + name;
+}
+
+struct Bounds {
+    Vec3 lo{1e30, 1e30, 1e30}, hi{-1e30, -1e30, -1e30};
+};
+Bounds bounds(const TriangleMesh& m) {
+    Bounds b;
+    for (unsigned i : m.indices) b.lo = min(b.lo, m.positions[i]), b.hi = max(b.hi, m.positions[i]);
+    return b;
+}
+
+// The (u, v) stored at every corner that sits at `p` (all must agree); false if no corner does.
+bool uvAt(const TriangleMesh& m, const Vec3& p, double* u, double* v) {
+    bool found = false;
+    for (size_t c = 0; c < m.indices.size(); ++c) {
+        if (length(m.positions[m.indices[c]] - p) > 1e-6) continue;
+        if (found) {
+            CHECK(m.corner_uv[2 * c] == Approx(*u));
+            CHECK(m.corner_uv[2 * c + 1] == Approx(*v));
+        }
+        *u = m.corner_uv[2 * c];
+        *v = m.corner_uv[2 * c + 1];
+        found = true;
+    }
+    return found;
+}
+
+double area(const TriangleMesh& m) {
+    double a = 0;
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        const Vec3& p0 = m.positions[m.indices[t]];
+        a += 0.5 * length(cross(m.positions[m.indices[t + 1]] - p0, m.positions[m.indices[t + 2]] - p0));
+    }
+    return a;
+}
+
+void checkGltfQuad(const std::string& file) {
+    // quad.gltf: 4 vertices (0,0,0) (1,0,0) (1,0,-2) (0,0,-2), indices 0 1 2 0 2 3, normals +y,
+    // glTF UVs (0,1) (1,1) (1,0) (0,0) (top-left origin) and the node translation (0, 0.5, 0).
+    const MeshFile f = readMeshFile(data(file));
+    REQUIRE(f.parts.size() == 1);
+    const TriangleMesh& m = f.parts[0].mesh;
+    CHECK(m.indices.size() == 6);  // 2 triangles
+    const Bounds b = bounds(m);
+    CHECK(b.lo.x == Approx(0).margin(1e-12));
+    CHECK(b.hi.x == Approx(1));
+    CHECK(b.lo.y == Approx(0.5));  // translated
+    CHECK(b.hi.y == Approx(0.5));
+    CHECK(b.lo.z == Approx(-2));
+    CHECK(b.hi.z == Approx(0).margin(1e-12));
+    CHECK(area(m) == Approx(2.0));
+    // Candela's v grows upward (bottom-left origin): v = 1 - v_glTF.
+    const struct {
+        Vec3 p;
+        double u, v;
+    } corners[] = {{{0, 0.5, 0}, 0, 0}, {{1, 0.5, 0}, 1, 0}, {{1, 0.5, -2}, 1, 1}, {{0, 0.5, -2}, 0, 1}};
+    REQUIRE(m.corner_uv.size() == 12);
+    for (const auto& c : corners) {
+        double u = -1, v = -1;
+        REQUIRE(uvAt(m, c.p, &u, &v));
+        CHECK(u == Approx(c.u).margin(1e-12));
+        CHECK(v == Approx(c.v).margin(1e-12));
+    }
+    REQUIRE(m.corner_normals.size() == 6);
+    for (const Vec3& n : m.corner_normals) CHECK(n.y == Approx(1.0));
+    // Winding: (p1 - p0) x (p2 - p0) = (1,0,0) x (1,0,-2) = (0, 2, 0), +y like the normals.
+    auto shape = makeMesh(m, file);
+    CHECK(shape->normalAt({0.5, 0.5, -1}, 0).y == Approx(1.0));
+}
+
+void checkPlySquare(const std::string& file) {
+    // square_*.ply: vertices (x y z u v) (0 0 0 0 0) (1 0 0 1 0) (1 1 0 1 1) (0 1 0 0 1)
+    // (0.5 1.5 0 0.5 1.5); faces 4 0 1 2 3 (a quad: 2 triangles) and 3 3 2 4: 3 triangles,
+    // area 1 + 0.25, bounds [0, 1] x [0, 1.5] x {0}, no normals.
+    const MeshFile f = readMeshFile(data(file));
+    REQUIRE(f.parts.size() == 1);
+    const TriangleMesh& m = f.parts[0].mesh;
+    CHECK(m.indices.size() == 9);
+    CHECK(area(m) == Approx(1.25));
+    const Bounds b = bounds(m);
+    CHECK(b.lo.x == Approx(0).margin(1e-12));
+    CHECK(b.hi.x == Approx(1));
+    CHECK(b.lo.y == Approx(0).margin(1e-12));
+    CHECK(b.hi.y == Approx(1.5));
+    CHECK(b.hi.z == Approx(0).margin(1e-12));
+    CHECK(m.corner_normals.empty());
+    const double expected[5][5] = {{0, 0, 0, 0, 0}, {1, 0, 0, 1, 0}, {1, 1, 0, 1, 1}, {0, 1, 0, 0, 1},
+                                   {0.5, 1.5, 0, 0.5, 1.5}};
+    for (const auto& e : expected) {
+        double u = -1, v = -1;
+        REQUIRE(uvAt(m, {e[0], e[1], e[2]}, &u, &v));
+        CHECK(u == Approx(e[3]).margin(1e-12));
+        CHECK(v == Approx(e[4]).margin(1e-12));
+    }
+    auto shape = makeMesh(m, file);
+    for (unsigned t = 0; t < 3; ++t) CHECK(shape->normalAt({0.5, 0.5, 0}, t).z == Approx(1.0));
+}
+
+}  // namespace
+
+TEST_CASE("glTF quad with an external .bin: triangles, bounds, UVs and normals as written",
+          "[io]") {
+    checkGltfQuad("quad.gltf");
+}
+
+TEST_CASE("glTF with an embedded base64 buffer: the same quad per primitive", "[io]") {
+    // materials.gltf: the quad buffer four times, one primitive per material.
+    const MeshFile f = readMeshFile(data("materials.gltf"));
+    REQUIRE(f.parts.size() == 4);
+    for (const MeshFilePart& p : f.parts) {
+        CHECK(p.mesh.indices.size() == 6);
+        CHECK(area(p.mesh) == Approx(2.0));
+        CHECK(bounds(p.mesh).lo.y == Approx(0.5));
+    }
+    CHECK(mergeParts(f).indices.size() == 24);
+}
+
+TEST_CASE("PLY ASCII and binary little-endian: the same square with its u, v", "[io]") {
+    checkPlySquare("square_ascii.ply");
+    checkPlySquare("square_binary.ply");
+}
+
+TEST_CASE("a transform applies to file meshes too", "[io]") {
+    const MeshFile f = readMeshFile(data("square_ascii.ply"),
+                                    MeshTransform::fromTrs({10, 0, 0}, {0, 0, 0}, {2, 2, 2}));
+    const Bounds b = bounds(f.parts[0].mesh);
+    CHECK(b.lo.x == Approx(10));
+    CHECK(b.hi.y == Approx(3));
+}
+
+TEST_CASE("malformed or missing mesh files: InputError naming the file", "[io]") {
+    requireInputError([] { readMeshFile(data("no_such_mesh.ply")); }, "no_such_mesh.ply: cannot open");
+    requireInputError([] { readMeshFile(data("truncated_binary.ply")); }, "truncated_binary.ply: ");
+    requireInputError([] { readMeshFile(data("wrong_count.ply")); }, "wrong_count.ply: ");
+    requireInputError([] { readMeshFile(data("not_an_image.png")); }, "not_an_image.png: ");
+}
