@@ -1,0 +1,214 @@
+// Image textures and shading normals seen through the path tracer (scene_io/image_texture.h,
+// transport/path_tracer.cpp). Closed forms:
+//   - a lone Lambertian quad under a uniform dome of radiance 1 W/m2/sr/nm reflects L = rho(lambda)
+//     (it sees the dome over its whole hemisphere): each texel reads the `rgb` uplift of its
+//     sRGB-decoded colour;
+//   - a fine checkerboard seen from far averages to the mean of its two reflectances;
+//   - a Lambertian lit by a distant light of irradiance E (on a plane facing it) has
+//     L = rho E cos(theta_s) / pi with theta_s between the light and the *shading* normal, and
+//     nothing when the light is below the geometric surface;
+//   - a white (rho = 1) smooth-normal sphere mesh under the dome (a furnace) never exceeds 1.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "../geometry/test_util.h"
+#include "../transport/path_estimates.h"
+#include "scene_io/image_texture.h"
+#include "scene_io/scene_loader.h"
+#include "spectral/constants.h"
+#include "spectral/error.h"
+#include "spectral/rgb_to_spectrum.h"
+
+using namespace candela;
+using candela::test::Estimate;
+using candela::test::sampleMean;
+using Catch::Contains;
+
+namespace {
+
+LoadedScene load(const std::string& text) {
+    return loadSceneFromText(text, "texture.json", CANDELA_TEST_DATA_DIR "/scene_io");
+}
+
+// IEC 61966-2-1: the sRGB code value c / 255 to linear.
+double srgbToLinear(int code) {
+    const double v = code / 255.0;
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+}
+
+// textured_quad.obj (the unit square in z = 0, u along +x, v along +y) with the given albedo,
+// under a dome of 1 W/m2/sr/nm.
+std::string domeScene(const std::string& albedo, const std::string& mesh = "textured_quad.obj") {
+    return R"({"format": "candela/1",
+  "materials": {"tex": {"type": "diffuse", "albedo": )" +
+           albedo + R"(}},
+  "shapes": [{"type": "mesh", "file": ")" + mesh + R"(", "material": "tex"}],
+  "lights": [{"type": "dome", "spectrum": "E", "radiance": {"value": 1, "unit": "W/m2/sr/nm"}}]})";
+}
+
+Estimate radiance(const Scene& scene, const Ray& ray, double lambda_nm, int spp, int max_depth) {
+    PathSettings settings;
+    settings.max_depth = max_depth;
+    const PathTracer tracer(scene, settings);
+    const SampledWavelengths wl = SampledWavelengths::fixed(lambda_nm);
+    return sampleMean(spp, [&](int k) {
+        auto rng = Sampler::independent(5, 1, static_cast<uint64_t>(k));
+        return static_cast<double>(tracer.radiance(ray, wl, rng)[0]);
+    });
+}
+
+void requireLoadError(const std::string& text, std::initializer_list<std::string> parts) {
+    try {
+        load(text);
+        FAIL("no InputError");
+    } catch (const InputError& e) {
+        INFO(e.what());
+        for (const auto& p : parts) CHECK_THAT(e.what(), Contains(p));
+    }
+}
+
+}  // namespace
+
+TEST_CASE("a textured quad under a dome reads each texel's uplifted reflectance",
+          "[statistical][io]") {
+    const LoadedScene s = load(domeScene(R"({"texture": "texels2x2.png", "encoding": "sRGB"})"));
+    // texels2x2.png, rows from the top: (200, 40, 30) (30, 180, 60) / (20, 50, 210) (128, 128, 128).
+    const int codes[2][2][3] = {{{200, 40, 30}, {30, 180, 60}}, {{20, 50, 210}, {128, 128, 128}}};
+    for (int row = 0; row < 2; ++row) {
+        for (int col = 0; col < 2; ++col) {
+            // Texel centre: u = (col + 1/2) / 2, v = 1 - (row + 1/2) / 2; on the quad x = u, y = v.
+            const double x = (col + 0.5) / 2, y = 1 - (row + 0.5) / 2;
+            const int* c = codes[row][col];
+            const Spectrum rho = rgbToReflectance(srgbToLinear(c[0]), srgbToLinear(c[1]),
+                                                  srgbToLinear(c[2]));
+            for (double l : {430.0, 530.0, 630.0}) {
+                const Estimate e = radiance(*s.scene, Ray{{x, y, 1}, {0, 0, -1}}, l, 256, 4);
+                INFO("texel row " << row << " col " << col << ", " << l << " nm: L = " << e.mean
+                                  << " +- " << e.stderr_ << ", rho = " << rho(l));
+                CHECK(std::abs(e.mean - rho(l)) <= 4 * e.stderr_ + 2e-5);
+            }
+        }
+    }
+}
+
+TEST_CASE("a fine checkerboard seen from far averages to the mean reflectance",
+          "[statistical][io]") {
+    // checker64.png: 64 x 64 texels of sRGB greys 50 and 200 (flat spectra equal to the decoded
+    // values); rays from 100 m away to uniform points of the quad average the two.
+    const LoadedScene s = load(domeScene(R"({"texture": "checker64.png", "encoding": "sRGB"})"));
+    const double mean = 0.5 * (srgbToLinear(50) + srgbToLinear(200));
+    PathSettings settings;
+    settings.max_depth = 4;
+    const PathTracer tracer(*s.scene, settings);
+    const SampledWavelengths wl = SampledWavelengths::fixed(550);
+    test::Rng rng(17);
+    const Vec3 eye{0.5, 0.5, 100};
+    const Estimate e = sampleMean(40000, [&](int k) {
+        const Vec3 target{rng.uniform(), rng.uniform(), 0};
+        auto sampler = Sampler::independent(9, 2, static_cast<uint64_t>(k));
+        return static_cast<double>(tracer.radiance(Ray{eye, normalize(target - eye)}, wl, sampler)[0]);
+    });
+    INFO("L = " << e.mean << " +- " << e.stderr_ << ", mean rho = " << mean);
+    CHECK(std::abs(e.mean - mean) <= 4 * e.stderr_);
+    CHECK(e.stderr_ < 0.01 * mean);
+}
+
+TEST_CASE("linear encoding reads the code values as reflectances", "[io]") {
+    const LoadedScene s = load(domeScene(R"({"texture": "checker64.png", "encoding": "linear"})"));
+    // Texel (0, 0) from the top left is code 50: rho = 50 / 255, flat. Its centre is
+    // (u, v) = (1/128, 1 - 1/128).
+    const Estimate e = radiance(*s.scene, Ray{{1.0 / 128, 1 - 1.0 / 128, 1}, {0, 0, -1}}, 550, 16, 4);
+    CHECK(e.mean == Approx(50.0 / 255).epsilon(1e-4));
+}
+
+TEST_CASE("bad textures: InputError naming file, key and line", "[io]") {
+    requireLoadError(domeScene(R"({"texture": "not_an_image.png", "encoding": "sRGB"})"),
+                     {"texture.json:2", "materials.tex.albedo.texture", "not_an_image.png"});
+    requireLoadError(domeScene(R"({"texture": "no_such.png", "encoding": "sRGB"})"),
+                     {"texture.json:2", "materials.tex.albedo.texture", "no_such.png"});
+    requireLoadError(domeScene(R"({"texture": "texels2x2.png", "encoding": "gamma"})"),
+                     {"texture.json:2", "materials.tex.albedo.encoding", "unknown encoding"});
+    requireLoadError(domeScene(R"({"texture": "texels2x2.png"})"),
+                     {"texture.json:2", "materials.tex.albedo.encoding", "missing"});
+    requireLoadError(domeScene(R"({"texture": "texels2x2.png", "encoding": "sRGB"})", "no_uv_quad.obj"),
+                     {"texture.json:3", "shapes[0].material", "texture coordinates"});
+    requireLoadError(R"({"format": "candela/1",
+  "materials": {"tex": {"type": "diffuse", "albedo": {"texture": "texels2x2.png", "encoding": "sRGB"}}},
+  "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "tex"}]})",
+                     {"texture.json:3", "shapes[0].material", "texture coordinates"});
+}
+
+TEST_CASE("shading normals: direct light follows the interpolated normal's cosine", "[analytic]") {
+    // A 2 m square in y = 0 (normal +y by its winding) whose corner normals all lean 30 degrees
+    // toward +x: n_s = (sin 30, cos 30, 0). A distant light straight down (E = 1 W/m2/nm on a
+    // plane facing it): L = rho E cos 30 / pi toward the camera above. max_depth 1: direct only.
+    auto scene = [](const std::string& light_direction) {
+        return load(R"({"format": "candela/1",
+  "materials": {"w": {"type": "diffuse", "albedo": 0.5}},
+  "shapes": [{"type": "mesh", "material": "w",
+              "positions": [-1, 0, -1,  1, 0, -1,  1, 0, 1,  -1, 0, 1], "indices": [0, 2, 1, 0, 3, 2],
+              "normals": [0.5, 0.8660254037844386, 0,  0.5, 0.8660254037844386, 0,
+                          0.5, 0.8660254037844386, 0,  0.5, 0.8660254037844386, 0]}],
+  "lights": [{"type": "distant", "direction": )" +
+                    light_direction + R"(, "spectrum": "E",
+              "irradiance": {"value": 1, "unit": "W/m2/nm"}}]})");
+    };
+    const LoadedScene down = scene("[0, -1, 0]");
+    const Estimate e = radiance(*down.scene, Ray{{0.1, 1, 0.2}, {0, -1, 0}}, 550, 16, 1);
+    CHECK(e.mean == Approx(0.5 * std::cos(30 * kRadiansPerDegree) / kPi).epsilon(1e-5));
+    // Light arriving from 10 degrees *below* the plane on the +x side: above the shading
+    // hemisphere (n_s . w_i = 0.5 cos 10 - 0.866 sin 10 = 0.34 > 0) but below the geometric
+    // surface, so nothing (no light leaks through).
+    const double a = 10 * kRadiansPerDegree;
+    std::ostringstream d;
+    d << "[" << -std::cos(a) << ", " << std::sin(a) << ", 0]";
+    const LoadedScene below = scene(d.str());
+    CHECK(radiance(*below.scene, Ray{{0.1, 1, 0.2}, {0, -1, 0}}, 550, 16, 1).mean == 0.0);
+}
+
+TEST_CASE("furnace: a white smooth-normal sphere mesh under a dome stays <= 1", "[statistical]") {
+    // A UV sphere of radius 1 (24 x 12 quads) with normals = positions, albedo 1, dome 1: every
+    // path ends at the dome with weight <= 1 (paths whose shading-frame direction would leave
+    // through the geometric surface end), so L <= 1.
+    const int nu = 24, nv = 12;
+    std::ostringstream p, n, idx;
+    for (int j = 0; j <= nv; ++j) {
+        for (int i = 0; i <= nu; ++i) {
+            const double th = kPi * j / nv, ph = 2 * kPi * i / nu;
+            const Vec3 q{std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)};
+            p << (i + j ? ", " : "") << q.x << ", " << q.y << ", " << q.z;
+            n << (i + j ? ", " : "") << q.x << ", " << q.y << ", " << q.z;
+        }
+    }
+    bool first = true;
+    for (int j = 0; j < nv; ++j) {
+        for (int i = 0; i < nu; ++i) {
+            const int a = j * (nu + 1) + i, b = a + 1, c = a + nu + 1, dd = c + 1;
+            // Outward (counter-clockwise seen from outside): (a, b, dd) and (a, dd, c).
+            for (int k : {a, b, dd, a, dd, c}) idx << (first ? "" : ", ") << k, first = false;
+        }
+    }
+    const LoadedScene s = load(R"({"format": "candela/1",
+  "materials": {"white": {"type": "diffuse", "albedo": 1}},
+  "shapes": [{"type": "mesh", "material": "white", "positions": [)" +
+                               p.str() + R"(], "indices": [)" + idx.str() + R"(], "normals": [)" +
+                               n.str() + R"(]}],
+  "lights": [{"type": "dome", "spectrum": "E", "radiance": {"value": 1, "unit": "W/m2/sr/nm"}}]})");
+    PathSettings settings;
+    const PathTracer tracer(*s.scene, settings);
+    const SampledWavelengths wl = SampledWavelengths::fixed(550);
+    test::Rng rng(23);
+    const Estimate e = sampleMean(40000, [&](int k) {
+        // Rays from 5 m away toward uniform points of the sphere's disk of directions.
+        const double r = std::sqrt(rng.uniform()) * 0.999, phi = 2 * kPi * rng.uniform();
+        const Vec3 target{r * std::cos(phi), r * std::sin(phi), 0};
+        const Vec3 eye{0, 0, 5};
+        auto sampler = Sampler::independent(3, 4, static_cast<uint64_t>(k));
+        return static_cast<double>(tracer.radiance(Ray{eye, normalize(target - eye)}, wl, sampler)[0]);
+    });
+    INFO("furnace L = " << e.mean << " +- " << e.stderr_);
+    CHECK(e.mean <= 1.0 + 4 * e.stderr_);
+    CHECK(e.mean > 0.9);  // nearly all the light comes back: the check means something
+}
