@@ -9,3 +9,6 @@ target_link_libraries(candela_scene_io
   PUBLIC candela_picture_io candela_transport candela_geometry candela_spectral
          nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::ASSIMP)
+# The texture lookup's sigmoids vectorise only without errno semantics for sqrt (its argument
+# is >= 1, so errno could never be set).
+set_source_files_properties(image_texture.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

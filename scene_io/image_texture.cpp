@@ -1,8 +1,11 @@
 #include "scene_io/image_texture.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -20,13 +23,6 @@ struct Coefficients {
     float c0, c1, c2;  // the sigmoid's quadratic in t (rgb_to_spectrum.h); c2 may be +-inf
 };
 
-// S(c0 t^2 + c1 t + c2) at t = (lambda - 595) / 235, in float for the lookup loop.
-inline float reflectance(const Coefficients& c, float t) {
-    if (c.c0 == 0 && c.c1 == 0 && std::isinf(c.c2)) return c.c2 > 0 ? 1.0f : 0.0f;
-    const float x = (c.c0 * t + c.c1) * t + c.c2;
-    return 0.5f + x / (2.0f * std::sqrt(1.0f + x * x));
-}
-
 class ImageTexture final : public SpectrumTexture {
   public:
     ImageTexture(int w, int h, std::vector<Coefficients> texels)
@@ -39,14 +35,23 @@ class ImageTexture final : public SpectrumTexture {
         const float weight[4] = {(1 - wx) * (1 - wy), wx * (1 - wy), (1 - wx) * wy, wx * wy};
         const Coefficients* c[4] = {&texel(x[0], y[0]), &texel(x[1], y[0]), &texel(x[0], y[1]),
                                     &texel(x[1], y[1])};
+        // S(c0 t^2 + c1 t + c2) at t = (lambda - 595) / 235 for 4 texels x N wavelengths, laid out
+        // flat and branch-free so they vectorise. The argument is held to |x| <= 1e18 (x^2 stays
+        // finite in float), where S is 0 or 1 to float precision: the constant spectra 0 and 1
+        // (c2 = -+inf from the fit, stored as -+1e18) come out exact.
+        constexpr int N = SampledSpectrum::N;
+        float t[N], arg[4 * N], r[4 * N];
+        for (int i = 0; i < N; ++i)
+            t[i] = static_cast<float>((wl.lambda_nm(i) - kSigmoidCentre_nm) / kSigmoidHalfWidth_nm);
+        for (int k = 0; k < 4; ++k)
+            for (int i = 0; i < N; ++i)
+                arg[k * N + i] = std::clamp((c[k]->c0 * t[i] + c[k]->c1) * t[i] + c[k]->c2, -1e18f, 1e18f);
+        for (int j = 0; j < 4 * N; ++j)
+            r[j] = 0.5f + arg[j] / (2.0f * std::sqrt(1.0f + arg[j] * arg[j]));
         SampledSpectrum out(0.0f);
-        for (int i = 0; i < SampledSpectrum::N; ++i) {
-            const float t = static_cast<float>((wl.lambda_nm(i) - kSigmoidCentre_nm) /
-                                               kSigmoidHalfWidth_nm);
-            float r = 0;
-            for (int k = 0; k < 4; ++k) r += weight[k] * reflectance(*c[k], t);
-            out[i] = r;
-        }
+        for (int i = 0; i < N; ++i)
+            out[i] = weight[0] * r[i] + weight[1] * r[N + i] + weight[2] * r[2 * N + i] +
+                     weight[3] * r[3 * N + i];
         return out;
     }
 
@@ -78,8 +83,10 @@ class ImageTexture final : public SpectrumTexture {
         *wx = static_cast<float>(fx - x0);
         *wy = static_cast<float>(fy - y0);
         auto wrap = [](double i, int n) {
-            const double m = std::fmod(i, static_cast<double>(n));
-            return static_cast<int>(m < 0 ? m + n : m) % n;
+            // i - n floor(i / n), exact for the integers i of any texture size.
+            const double m = i - n * std::floor(i / n);
+            const int k = static_cast<int>(m);
+            return k >= n ? k - n : k;
         };
         x[0] = wrap(x0, w_), x[1] = wrap(x0 + 1, w_);
         y[0] = wrap(y0, h_), y[1] = wrap(y0 + 1, h_);
@@ -112,8 +119,12 @@ SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding enc
         encoding = image.sample_type == "half" || image.sample_type == "float"
                        ? TextureEncoding::Linear
                        : TextureEncoding::Srgb;
-    std::vector<Coefficients> texels(static_cast<size_t>(image.width) * image.height);
-    std::unordered_map<RgbKey, Coefficients, RgbKeyHash> fits;
+    // Linear RGB per texel, checked; then one fit per distinct colour (spread over the cores:
+    // a fit costs ~15 us, bench/bench_textures), then the texels take their colour's fit.
+    const size_t n = static_cast<size_t>(image.width) * image.height;
+    std::vector<uint32_t> colour_of(n);
+    std::vector<RgbKey> colours;
+    std::unordered_map<RgbKey, uint32_t, RgbKeyHash> index;
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
             const float* px = image.at(x, y);
@@ -136,18 +147,33 @@ SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding enc
             }
             const RgbKey key{static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
                              static_cast<float>(rgb[2])};
-            auto it = fits.find(key);
-            if (it == fits.end()) {
-                const RgbFit fit = fitSigmoidToRgb(key.r, key.g, key.b, path);
-                const SigmoidCoefficients& c = fit.coefficients;
-                it = fits.emplace(key, Coefficients{static_cast<float>(c.c0), static_cast<float>(c.c1),
-                                                    static_cast<float>(c.c2)})
-                         .first;
-            }
-            texels[static_cast<size_t>(y) * image.width + x] = it->second;
+            auto [it, added] = index.emplace(key, static_cast<uint32_t>(colours.size()));
+            if (added) colours.push_back(key);
+            colour_of[static_cast<size_t>(y) * image.width + x] = it->second;
         }
     }
-    t_stats = {image.width, image.height, fits.size()};
+    std::vector<Coefficients> fitted(colours.size());
+    const unsigned workers = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(),
+                                                             static_cast<unsigned>(colours.size() / 64 + 1)));
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+        for (size_t i; (i = next.fetch_add(256)) < colours.size();) {
+            for (size_t j = i; j < std::min(colours.size(), i + 256); ++j) {
+                const SigmoidCoefficients c =
+                    fitSigmoidToRgb(colours[j].r, colours[j].g, colours[j].b, path).coefficients;
+                // Greys 0 and 1 have c2 = -+inf: stored as -+1e18 (see reflectance()).
+                const double c2 = std::clamp(c.c2, -1e18, 1e18);
+                fitted[j] = {static_cast<float>(c.c0), static_cast<float>(c.c1), static_cast<float>(c2)};
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+    std::vector<Coefficients> texels(n);
+    for (size_t i = 0; i < n; ++i) texels[i] = fitted[colour_of[i]];
+    t_stats = {image.width, image.height, colours.size()};
     return std::make_shared<ImageTexture>(image.width, image.height, std::move(texels));
 }
 

@@ -1,0 +1,112 @@
+// What image textures cost (scene_io/image_texture.h): the sigmoid fit made once per distinct
+// texel colour at load time, the load of a 512 x 512 texture with few and with many distinct
+// colours, and the per-lookup cost of the filtered spectral lookup against a constant albedo.
+// Never asserted anywhere.
+//
+//   build/bench/bench_textures [--size N]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "picture_io/png_writer.h"
+#include "scene_io/image_texture.h"
+#include "spectral/rgb_to_spectrum.h"
+#include "spectral/wavelength_sampler.h"
+
+using namespace candela;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::time_point a) {
+    return std::chrono::duration<double>(Clock::now() - a).count();
+}
+
+uint64_t g_state = 0x9E3779B97F4A7C15ull;
+double uniform() {
+    uint64_t z = (g_state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+}
+
+std::string writeTexture(int size, bool noise) {
+    Rgb8Image img;
+    img.width = img.height = size;
+    img.rgb.resize(static_cast<size_t>(size) * size * 3);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            for (int k = 0; k < 3; ++k) {
+                // Noise: nearly every texel its own colour. Bands: 16 colours.
+                const double v = noise ? uniform() : ((x / (size / 4)) * 4 + y / (size / 4)) / 16.0 + 0.01 * k;
+                img.rgb[(static_cast<size_t>(y) * size + x) * 3 + k] =
+                    static_cast<std::uint8_t>(std::min(255.0, v * 255));
+            }
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              (std::string("candela-bench-texture-") + (noise ? "noise" : "bands") + ".png"))
+                                 .string();
+    writePng(path, img, true);
+    return path;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int size = 512;
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::string(argv[i]) == "--size") size = std::atoi(argv[++i]);
+
+    // 1. One sigmoid fit per distinct colour.
+    const int fits = 2000;
+    auto t0 = Clock::now();
+    double sink = 0;
+    for (int i = 0; i < fits; ++i) sink += fitSigmoidToRgb(uniform(), uniform(), uniform()).coefficients.c2;
+    const double fit_us = seconds(t0) / fits * 1e6;
+    std::printf("sigmoid fit (random rgb):          %.1f us per colour\n", fit_us);
+
+    // 2. Loading textures.
+    for (bool noise : {false, true}) {
+        const std::string path = writeTexture(size, noise);
+        t0 = Clock::now();
+        const SpectrumTextureRef tex = loadImageTexture(path, TextureEncoding::Srgb);
+        const double load_s = seconds(t0);
+        const ImageTextureStats st = lastImageTextureStats();
+        std::printf("load %dx%d %-6s texture:          %.3f s, %zu distinct colours fitted\n", st.width,
+                    st.height, noise ? "noise" : "bands", load_s, st.distinct_colours);
+        std::filesystem::remove(path);
+
+        // 3. Lookups at random (u, v), 4 wavelengths each.
+        const WavelengthSampler wls(360, 830, 4);
+        const SampledWavelengths wl = wls.sample(0.37);
+        const int lookups = 2000000;
+        t0 = Clock::now();
+        for (int i = 0; i < lookups; ++i) {
+            ShadingPoint at;
+            at.u = uniform(), at.v = uniform();
+            sink += tex->evaluate(at, wl)[0];
+        }
+        const double tex_ns = seconds(t0) / lookups * 1e9;
+        // Coherent: neighbouring lookups along a row of texels, as rays of one pixel row find them.
+        t0 = Clock::now();
+        for (int i = 0; i < lookups; ++i) {
+            ShadingPoint at;
+            at.u = (i % 4096) / 4096.0, at.v = (i / 4096) / 1024.0;
+            sink += tex->evaluate(at, wl)[0];
+        }
+        const double coherent_ns = seconds(t0) / lookups * 1e9;
+        const SpectrumTextureRef flat = constantTexture(rgbToReflectance(0.5, 0.3, 0.2), 360, 830);
+        t0 = Clock::now();
+        for (int i = 0; i < lookups; ++i) {
+            ShadingPoint at;
+            at.u = uniform(), at.v = uniform();
+            sink += flat->evaluate(at, wl)[0];
+        }
+        const double flat_ns = seconds(t0) / lookups * 1e9;
+        std::printf("  lookup (bilinear, 4 lambdas):    %.1f ns at random (u, v), %.1f ns coherent; "
+                    "constant albedo %.1f ns (incl. rng)\n",
+                    tex_ns, coherent_ns, flat_ns);
+    }
+    std::printf("(checksum %g)\n", sink);
+}
