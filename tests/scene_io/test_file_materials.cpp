@@ -144,3 +144,15 @@ TEST_CASE("a mesh file without materials needs \"material\" in the scene", "[io]
                                  Contains("square_ascii.ply"));
     }
 }
+
+TEST_CASE("the shipped textured example scene loads with its file materials", "[io]") {
+    const LoadedScene s = loadScene(CANDELA_SOURCE_DIR "/data/scenes/textured/textured.json");
+    REQUIRE(s.scene->shapeCount() == 3);  // tiles, glaze, lamp (one shape per MTL material)
+    CHECK(s.scene->shape(0).shape->hasUv());
+    CHECK(materialOf<DiffuseMaterial>(s, 0));
+    CHECK(materialOf<CoatedDiffuseMaterial>(s, 1));
+    REQUIRE(s.scene->shape(2).light);
+    // Ke 0.2 0.2 0.2: luminance 0.2 K_m int y-bar.
+    CHECK(luminance(*s.scene->shape(2).light, {0, -1, 0}) ==
+          Approx(0.2 * 683.002 * kYbarIntegral_nm).epsilon(2e-3));
+}
