@@ -1,5 +1,6 @@
 #include "picture_io/image_file.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -24,12 +25,23 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
-ImageFile readImageFile(const std::string& path) {
-    if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such image file");
+namespace {
+
+ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
     // Colour as stored beside an alpha channel (PNG, TIFF), not premultiplied by OIIO.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    const auto in = OIIO::ImageInput::open(path, &config);
+    std::unique_ptr<OIIO::ImageInput> in;
+    if (!proxy) {
+        in = OIIO::ImageInput::open(path, &config);
+    } else {
+        // From memory: the reader chosen by the name's extension, told to read from the proxy.
+        in = OIIO::ImageInput::create(path, false, &config, proxy);
+        OIIO::ImageSpec spec;
+        if (in && !(in->supports("ioproxy") && in->set_ioproxy(proxy) && in->open(path, spec, config)))
+            throw InputError(path + ": not an image OpenImageIO can read from memory: " +
+                             in->geterror());
+    }
     if (!in) throw InputError(path + ": not an image OpenImageIO can read: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.deep) throw InputError(path + ": deep images are not supported");
@@ -72,6 +84,18 @@ ImageFile readImageFile(const std::string& path) {
         dst[3] = alpha >= 0 ? src[alpha] : 1.0f;
     }
     return img;
+}
+
+}  // namespace
+
+ImageFile readImageFile(const std::string& path) {
+    if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such image file");
+    return readImage(path, nullptr);
+}
+
+ImageFile readImageMemory(const std::string& name, const std::vector<unsigned char>& bytes) {
+    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+    return readImage(name, &reader);
 }
 
 }  // namespace candela

@@ -34,5 +34,8 @@ struct ImageFile {
 // InputError naming `path` when the file is missing, not an image OIIO can read, or has no
 // channels this reader can map to RGBA.
 ImageFile readImageFile(const std::string& path);
+// The same from an encoded file held in memory (a texture embedded in a .glb); `name` ends in
+// the format's extension (".png", ".jpg") so OIIO picks the reader, and names it in errors.
+ImageFile readImageMemory(const std::string& name, const std::vector<unsigned char>& bytes);
 
 }  // namespace candela

@@ -65,14 +65,15 @@ class Mapper {
     }
 
     // The albedo: colour x texture, or the colour alone.
-    SpectrumTextureRef albedo(const Rgb& colour, const std::string& texture, const char* key,
+    // `data`: the texture's encoded bytes if the mesh file embeds it (then `texture` names it).
+    SpectrumTextureRef albedo(const Rgb& colour, const std::string& texture,
+                              const std::vector<unsigned char>& data, const char* key,
                               ParsedMaterial& p) const {
-        if (!texture.empty() && texture[0] == '*') {
-            warn_("embedded textures (glb) are not supported; the colour factor is used");
-        } else if (!texture.empty()) {
+        if (!texture.empty()) {
             p.needs_uv = true;
             try {
-                return loadImageTexture(texture, TextureEncoding::Auto, colour);
+                return data.empty() ? loadImageTexture(texture, TextureEncoding::Auto, colour)
+                                    : loadImageTexture(texture, data, TextureEncoding::Auto, colour);
             } catch (const InputError& e) {
                 fail(std::string(key) + " texture: " + e.what());
             }
@@ -133,11 +134,11 @@ class Mapper {
         if (illum >= 2 && !isBlack(ks)) {
             warn_("MTL Ks strength (a coated_diffuse's coating Fresnel sets the highlight)");
             p.material = std::make_unique<CoatedDiffuseMaterial>(
-                albedo(kd, m_.diffuse_texture, "MTL Kd", p), constantTexture(iorOr15("MTL Ni"), lo_, hi_),
+                albedo(kd, m_.diffuse_texture, m_.diffuse_texture_data, "MTL Kd", p), constantTexture(iorOr15("MTL Ni"), lo_, hi_),
                 alpha, std::nullopt, lo_, hi_);
             return;
         }
-        p.material = std::make_unique<DiffuseMaterial>(albedo(kd, m_.diffuse_texture, "MTL Kd", p));
+        p.material = std::make_unique<DiffuseMaterial>(albedo(kd, m_.diffuse_texture, m_.diffuse_texture_data, "MTL Kd", p));
     }
 
     void gltf(ParsedMaterial& p) const {
@@ -163,7 +164,7 @@ class Mapper {
             return;
         }
         p.material = std::make_unique<CoatedDiffuseMaterial>(
-            albedo(base, m_.base_color_texture, "glTF baseColor", p),
+            albedo(base, m_.base_color_texture, m_.base_color_texture_data, "glTF baseColor", p),
             constantTexture(iorOr15("glTF ior"), lo_, hi_), alpha, std::nullopt, lo_, hi_);
     }
 

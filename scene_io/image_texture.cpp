@@ -109,11 +109,8 @@ struct RgbKeyHash {
     }
 };
 
-}  // namespace
-
-SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding encoding,
-                                    const std::array<double, 3>& factor) {
-    const ImageFile image = readImageFile(path);
+SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& path,
+                                    TextureEncoding encoding, const std::array<double, 3>& factor) {
     if (image.width <= 0 || image.height <= 0) throw InputError(path + ": texture has no pixels");
     if (encoding == TextureEncoding::Auto)
         encoding = image.sample_type == "half" || image.sample_type == "float"
@@ -175,6 +172,18 @@ SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding enc
     for (size_t i = 0; i < n; ++i) texels[i] = fitted[colour_of[i]];
     t_stats = {image.width, image.height, colours.size()};
     return std::make_shared<ImageTexture>(image.width, image.height, std::move(texels));
+}
+
+}  // namespace
+
+SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding encoding,
+                                    const std::array<double, 3>& factor) {
+    return textureFromImage(readImageFile(path), path, encoding, factor);
+}
+
+SpectrumTextureRef loadImageTexture(const std::string& name, const std::vector<unsigned char>& bytes,
+                                    TextureEncoding encoding, const std::array<double, 3>& factor) {
+    return textureFromImage(readImageMemory(name, bytes), name, encoding, factor);
 }
 
 ImageTextureStats lastImageTextureStats() { return t_stats; }

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "materials/spectrum_texture.h"
 
@@ -29,6 +30,12 @@ enum class TextureEncoding { Srgb, Linear, Auto };
 // InputError "<path>: ..." if the file cannot be read, or if a texel's linear RGB (after the
 // factor) lies outside [0, 1] (a reflectance is never clamped).
 SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding encoding,
+                                    const std::array<double, 3>& rgb_factor = {1, 1, 1});
+
+// The same from an encoded image in memory (a texture embedded in a .glb); `name` ends in the
+// format's extension.
+SpectrumTextureRef loadImageTexture(const std::string& name, const std::vector<unsigned char>& bytes,
+                                    TextureEncoding encoding,
                                     const std::array<double, 3>& rgb_factor = {1, 1, 1});
 
 // Load-time statistics of the last texture loaded on this thread (for bench/ and tests).

@@ -164,6 +164,24 @@ int objLineOfBadFace(const std::string& path) {
     return 0;
 }
 
+// A texture named "*N" is the file's embedded image N: its encoded bytes (PNG, JPEG) replace the
+// name. Uncompressed embedded texels (rare) are reported and dropped.
+void embedded(const aiScene& scene, const std::string& path, std::string& name,
+              std::vector<unsigned char>& bytes, std::vector<std::string>& unmapped) {
+    if (name.empty() || name[0] != '*') return;
+    const aiTexture* t = scene.GetEmbeddedTexture(name.c_str());
+    const std::string label = path + "[image " + name.substr(1) + "]";
+    name.clear();
+    if (!t || t->mHeight != 0) {
+        unmapped.push_back("uncompressed embedded texture (the colour factor is used)");
+        return;
+    }
+    const auto* data = reinterpret_cast<const unsigned char*>(t->pcData);
+    bytes.assign(data, data + t->mWidth);  // mHeight 0: mWidth is the size in bytes
+    std::string hint = t->achFormatHint;
+    name = label + "." + (hint.empty() ? std::string("png") : hint);
+}
+
 // The glTF JSON (a .gltf file, or a .glb's first chunk), or null if it cannot be read.
 nlohmann::json gltfJson(const std::string& path, bool binary) {
     std::ifstream in(path, std::ios::binary);
@@ -257,8 +275,12 @@ MeshFile readMeshFile(const std::string& path, const MeshTransform& transform) {
     const bool gltf = ext == ".gltf" || ext == ".glb";
     const std::string dir = std::filesystem::path(path).parent_path().string();
     MeshFile out;
-    for (unsigned i = 0; i < scene->mNumMaterials; ++i)
+    for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
         out.materials.push_back(readMaterial(*scene->mMaterials[i], gltf, dir));
+        FileMaterial& m = out.materials.back();
+        embedded(*scene, path, m.diffuse_texture, m.diffuse_texture_data, m.unmapped);
+        embedded(*scene, path, m.base_color_texture, m.base_color_texture_data, m.unmapped);
+    }
     if (gltf) gltfEmissiveStrength(path, ext == ".glb", out.materials);
     // PLY and STL have no materials; Assimp gives them a nameless stand-in.
     if (ext == ".ply" || ext == ".stl")

@@ -22,13 +22,15 @@ namespace candela {
 using Rgb = std::array<double, 3>;
 
 // A material as the file states it (only what was present). Texture paths are resolved against
-// the mesh file's folder; embedded textures (glb, "*0") keep their "*N" name.
+// the mesh file's folder. A texture embedded in the file (a .glb's images) comes as its encoded
+// bytes in *_texture_data, its name then "<mesh file>[image N].<format>".
 struct FileMaterial {
     std::string name;
     bool assimp_default = false;  // Assimp's stand-in for a file without materials (PLY, bare OBJ)
     bool gltf = false;  // pbrMetallicRoughness semantics; otherwise MTL / Phong semantics
     std::optional<Rgb> diffuse;            // MTL Kd
     std::string diffuse_texture;           // MTL map_Kd
+    std::vector<unsigned char> diffuse_texture_data;
     std::optional<Rgb> specular;           // MTL Ks
     std::optional<Rgb> emissive;           // MTL Ke, glTF emissiveFactor
     std::optional<double> shininess;       // MTL Ns (Phong exponent)
@@ -37,6 +39,7 @@ struct FileMaterial {
     std::optional<int> illum;              // MTL illum
     std::optional<Rgb> base_color;         // glTF baseColorFactor (RGB; alpha ignored)
     std::string base_color_texture;        // glTF baseColorTexture
+    std::vector<unsigned char> base_color_texture_data;
     std::optional<double> metallic;        // glTF metallicFactor
     std::optional<double> roughness;       // glTF roughnessFactor
     std::optional<double> transmission;    // KHR_materials_transmission

@@ -6,6 +6,7 @@
 // 1 nm over 360-830 nm; pbrt-v4's CIE_Y_integral = 106.856895).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "materials/coated_diffuse.h"
@@ -155,4 +156,36 @@ TEST_CASE("the shipped textured example scene loads with its file materials", "[
     // Ke 0.2 0.2 0.2: luminance 0.2 K_m int y-bar.
     CHECK(luminance(*s.scene->shape(2).light, {0, -1, 0}) ==
           Approx(0.2 * 683.002 * kYbarIntegral_nm).epsilon(2e-3));
+}
+
+TEST_CASE("a .glb's embedded base colour texture is read and multiplied by the factor", "[io]") {
+    // quad.glb: baseColorFactor (0.8, 0.6, 0.4) x texels2x2.png (embedded), metallic 0,
+    // roughness 0.5 -> coated_diffuse, ior 1.5, alpha 0.25. At the lower-left texel's centre,
+    // (u, v) = (0.25, 0.25), the texel is sRGB (20, 50, 210): the material must equal the same
+    // coated_diffuse written with {"rgb": factor x decoded texel}.
+    const LoadedScene s = loadMesh("quad.glb");
+    REQUIRE(s.scene->shapeCount() == 1);
+    CHECK(s.scene->shape(0).shape->hasUv());
+    const auto* glb = materialOf<CoatedDiffuseMaterial>(s, 0);
+    REQUIRE(glb);
+    auto lin = [](int code) {
+        const double v = code / 255.0;
+        return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+    };
+    std::ostringstream ref;
+    ref << R"({"format": "candela/1", "materials": {"m": {"type": "coated_diffuse", "ior": 1.5,
+           "roughness": 0.25, "albedo": {"rgb": [)"
+        << 0.8 * lin(20) << ", " << 0.6 * lin(50) << ", " << 0.4 * lin(210) << R"(]}}},
+           "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]})";
+    const LoadedScene r = loadSceneFromText(ref.str(), "ref.json", ".");
+    const Material& expected = *r.scene->shape(0).material;
+    ShadingPoint at;
+    at.u = 0.25, at.v = 0.25;
+    const Vec3 wo = normalize(Vec3(0.3, 0.1, 0.9)), wi = normalize(Vec3(-0.2, 0.4, 0.8));
+    for (double l : {450.0, 550.0, 650.0}) {
+        const SampledWavelengths wl = SampledWavelengths::fixed(l);
+        CHECK(glb->eval(at, wo, wi, wl)[0] ==
+              Approx(expected.eval(ShadingPoint{}, wo, wi, wl)[0]).epsilon(1e-4));
+    }
+    for (const auto& w : s.warnings) CHECK(w.find("embedded") == std::string::npos);
 }

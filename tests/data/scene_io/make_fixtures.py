@@ -132,3 +132,24 @@ with open("wrong_count.ply", "w") as f:  # says 7 vertices, has 5
         f.write(" ".join(f"{x:g}" for x in v) + "\n")
     for face in ply_faces:
         f.write(f"{len(face)} " + " ".join(str(i) for i in face) + "\n")
+
+# --- GLB: quad.gltf's quad with texels2x2.png embedded (bufferView image) ------------------------
+with open("texels2x2.png", "rb") as f:
+    image = f.read()
+image_padded = image + b"\x00" * (-len(image) % 4)
+bin_chunk = blob + image_padded
+doc = gltf_doc(None, len(bin_chunk), [{
+    "name": "plastic",
+    "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.6, 0.4, 1], "metallicFactor": 0,
+                             "roughnessFactor": 0.5, "baseColorTexture": {"index": 0}}}], [quad_prim])
+del doc["buffers"][0]["uri"]
+doc["bufferViews"].append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(image)})
+doc["textures"] = [{"source": 0}]
+doc["images"] = [{"bufferView": 4, "mimeType": "image/png"}]
+json_chunk = json.dumps(doc).encode()
+json_chunk += b" " * (-len(json_chunk) % 4)
+glb = struct.pack("<4sII", b"glTF", 2, 12 + 8 + len(json_chunk) + 8 + len(bin_chunk))
+glb += struct.pack("<I4s", len(json_chunk), b"JSON") + json_chunk
+glb += struct.pack("<I4s", len(bin_chunk), b"BIN\x00") + bin_chunk
+with open("quad.glb", "wb") as f:
+    f.write(glb)
