@@ -1,8 +1,31 @@
 # app/: the `candela` command. Parses arguments, calls the libraries, maps errors to exit codes.
+# MPI (SPEC.md section 8) stays behind app/mpi_world.h: mpi_world_mpi.cpp with Open MPI,
+# mpi_world_single.cpp without (CANDELA_WITH_MPI=OFF or no MPI found: one process).
+option(CANDELA_WITH_MPI "Spread render and measure over MPI ranks (Open MPI)" ON)
+if(CANDELA_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "MPI not found: building candela without MPI (one process)")
+    set(CANDELA_WITH_MPI OFF)
+  endif()
+endif()
+message(STATUS "candela with MPI: ${CANDELA_WITH_MPI}")
+
 file(GLOB sources CONFIGURE_DEPENDS *.cpp)
-list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/mpi_world_mpi.cpp ${CMAKE_CURRENT_SOURCE_DIR}/mpi_world_single.cpp)
+if(CANDELA_WITH_MPI)
+  list(APPEND sources mpi_world_mpi.cpp)
+else()
+  list(APPEND sources mpi_world_single.cpp)
+endif()
 add_library(candela_app STATIC ${sources})
 target_include_directories(candela_app PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(candela_app PRIVATE CANDELA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(candela_app PUBLIC candela_validation candela_scene_io candela_picture_io candela_transport candela_geometry candela_spectral CLI11::CLI11)
+if(CANDELA_WITH_MPI)
+  target_link_libraries(candela_app PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(candela_app PUBLIC CANDELA_HAS_MPI=1)
+endif()
 add_executable(candela main.cpp)
 target_link_libraries(candela PRIVATE candela_app)

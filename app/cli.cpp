@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/mpi_world.h"
+#include "app/progressive_run.h"
 #include "spectral/error.h"
 
 namespace candela {
@@ -40,6 +42,7 @@ std::function<std::string(const std::string&)> atLeast(double bound) {
 }
 
 int runCandela(int argc, char** argv) {
+    markProcessStart();
     CLI::App app{
         "candela: spectral radiometry simulator (watts and lumens, every value with its unit)"};
     app.require_subcommand(1);
@@ -68,15 +71,25 @@ int runCandela(int argc, char** argv) {
         return 2;
     }
 
+    // Under MPI every rank meets the same input errors: rank 0 says them. An error after the
+    // ranks began to work together ends them all (the others would wait for this one forever).
+    auto fail = [](const char* kind, const char* what, int code) {
+        const bool collective = MpiWorld::inCollectivePhase();
+        if (MpiWorld::isRoot() || collective) {
+            std::cerr << "candela: ";
+            if (MpiWorld::size() > 1) std::cerr << "rank " << MpiWorld::rank() << ": ";
+            std::cerr << kind << what << "\n";
+        }
+        if (collective) MpiWorld::abortAll(code);
+        return code;
+    };
     try {
         for (auto& [sub, run] : commands)
             if (sub->parsed()) return run();
     } catch (const InputError& e) {
-        std::cerr << "candela: error: " << e.what() << "\n";
-        return 2;
+        return fail("error: ", e.what(), 2);
     } catch (const std::exception& e) {
-        std::cerr << "candela: failed: " << e.what() << "\n";
-        return 1;
+        return fail("failed: ", e.what(), 1);
     }
     return 1;
 }

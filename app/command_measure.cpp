@@ -1,11 +1,15 @@
 // `candela measure SCENE.json [--spp N] [--seed N] [--threads N]`: evaluates only the sensors and
 // prints the sensor JSON document (SPEC.md section 5) on stdout.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.h"
+#include "app/mpi_world.h"
+#include "app/progressive_run.h"
 #include "app/scene_run.h"
+#include "app/signals.h"
 #include "picture_io/sensor_json.h"
 #include "spectral/error.h"
 
@@ -15,6 +19,7 @@ namespace {
 struct MeasureCommand {
     std::string scene;
     RunOverrides run;
+    ProgressiveOptions progressive;
 };
 
 int runMeasure(const MeasureCommand& cmd) {
@@ -22,9 +27,19 @@ int runMeasure(const MeasureCommand& cmd) {
     const LoadedScene scene = loadScene(cmd.scene);
     if (scene.sensors.empty())
         throw InputError(cmd.scene + ": sensors: the scene has no sensors to measure");
-    const auto results = runSensors(scene, cmd.run, nullptr);
-    std::cout << sensorsToJson(results, effectiveSpp(scene, cmd.run)).dump(1) << "\n";
-    return 0;
+    validateProgressiveOptions(cmd.progressive);
+    ProgressiveResult run =
+        runProgressive(scene, cmd.run, cmd.progressive, false, true, cmd.run.quiet);
+    if (!MpiWorld::isRoot()) return 0;  // rank 0 prints
+    const std::string stopped = run.stop_signal == SIGINT    ? "SIGINT"
+                                : run.stop_signal == SIGTERM ? "SIGTERM"
+                                : run.time_limited          ? "time limit"
+                                                            : "";
+    std::cout << partialSensorsJson(run.sensors, effectiveSpp(scene, cmd.run), run.pass,
+                                    run.passes, stopped)
+                     .dump(1)
+              << "\n";
+    return run.stop_signal ? exitCodeForSignal(run.stop_signal) : 0;
 }
 
 }  // namespace
@@ -45,6 +60,7 @@ CommandRunner registerMeasureCommand(CLI::App& app) {
         "measure", "Evaluate the scene's sensors and print the sensor JSON on stdout");
     sub->add_option("SCENE", cmd->scene, "Scene file (JSON)")->required();
     addRunOptions(sub, cmd->run);
+    addProgressiveOptions(sub, cmd->progressive);
     sub->add_flag("--quiet", cmd->run.quiet, "No progress bar");
     return [cmd] { return runMeasure(*cmd); };
 }

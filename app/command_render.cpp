@@ -4,6 +4,7 @@
 // result is computed before any file is written, and each file is written atomically.
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,9 @@
 
 #include "app/commands.h"
 #include "app/memory_estimate.h"
+#include "app/mpi_world.h"
+#include "app/progressive_run.h"
+#include "app/signals.h"
 #include "app/progress.h"
 #include "app/scene_run.h"
 #include "picture_io/atomic_file.h"
@@ -32,6 +36,7 @@ struct RenderCommand {
     std::string scene;
     std::string exr;  // -o
     RunOverrides run;
+    ProgressiveOptions progressive;
 };
 
 void writeText(const std::string& path, const std::string& text) {
@@ -90,16 +95,23 @@ int runRender(const RenderCommand& cmd) {
     exr_options.threads = cmd.run.threads;
     checkRenderMemory(scene, cmd.scene, exr_options);
 
-    RenderStats stats;
-    std::vector<SensorResult> sensors;
-    if (!scene.sensors.empty()) sensors = runSensors(scene, cmd.run, &stats);
+    validateProgressiveOptions(cmd.progressive);
+    ProgressiveResult run = runProgressive(scene, cmd.run, cmd.progressive, scene.camera.has_value(),
+                                           !scene.sensors.empty(), cmd.run.quiet);
+    if (!MpiWorld::isRoot()) return 0;  // rank 0 writes every output
+    const RenderStats& stats = run.stats;
+    std::vector<SensorResult>& sensors = run.sensors;
+    const std::string stopped = run.stop_signal == SIGINT    ? "SIGINT"
+                                : run.stop_signal == SIGTERM ? "SIGTERM"
+                                : run.time_limited          ? "time limit"
+                                                            : "";
 
     std::optional<SpectralImage> image;
     std::optional<Rgb8Image> picture, falsecolor;
-    if (scene.camera) {
-        ProgressBar bar("rendering", cmd.run.quiet);
-        image = renderImage(scene, cmd.run, &stats,
-                            [&](uint64_t done, uint64_t total) { bar.update(done, total); });
+    if (run.film) {
+        FilmMetadata meta = filmMetadata(scene, cmd.run, run.camera_spp);
+        meta.stopped = stopped;
+        image = filmToImage(std::move(*run.film), meta);
         if (!scene.outputs.png.empty()) {
             const double ev = std::isnan(scene.outputs.png_exposure_EV)
                                   ? autoExposure_EV(image->findPlane("Y")->values)
@@ -134,18 +146,25 @@ int runRender(const RenderCommand& cmd) {
         writePng(scene.outputs.falsecolor, *falsecolor),
             written.push_back(scene.outputs.falsecolor);
     if (!sensors.empty() && !scene.outputs.sensors.empty()) {
-        writeText(scene.outputs.sensors, sensorsToJson(sensors, spp).dump(1) + "\n");
+        writeText(scene.outputs.sensors,
+                  partialSensorsJson(sensors, spp, run.pass, run.passes, stopped).dump(1) + "\n");
         written.push_back(scene.outputs.sensors);
     }
     for (const auto& [path, png] : luxmaps) writePng(path, png), written.push_back(path);
     for (const auto& w : written) std::cout << "wrote " << w << "\n";
     char summary[256];
     std::snprintf(summary, sizeof summary, "spp %d, %.2f s, %.3g rays/s (%llu rays, %llu samples)",
-                  spp, stats.seconds, stats.seconds > 0 ? stats.rays / stats.seconds : 0.0,
+                  run.film ? run.camera_spp : spp, stats.seconds, stats.seconds > 0 ? stats.rays / stats.seconds : 0.0,
                   static_cast<unsigned long long>(stats.rays),
                   static_cast<unsigned long long>(stats.samples));
+    if (!stopped.empty())
+        std::cout << "stopped early (" << stopped << ") after pass " << run.pass << " of "
+                  << run.passes << "\n";
+    if (MpiWorld::size() > 1)
+        std::cout << "ranks " << MpiWorld::size() << ", rank 0 communicated "
+                  << run.communication_s << " s\n";
     std::cout << summary << std::endl;
-    return 0;
+    return run.stop_signal ? exitCodeForSignal(run.stop_signal) : 0;
 }
 
 }  // namespace
@@ -157,6 +176,7 @@ CommandRunner registerRenderCommand(CLI::App& app) {
     sub->add_option("SCENE", cmd->scene, "Scene file (JSON)")->required();
     sub->add_option("-o,--output", cmd->exr, "Spectral EXR to write (overrides outputs.exr)");
     addRunOptions(sub, cmd->run);
+    addProgressiveOptions(sub, cmd->progressive);
     sub->add_flag("--quiet", cmd->run.quiet, "No progress bar");
     return [cmd] { return runRender(*cmd); };
 }

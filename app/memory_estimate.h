@@ -3,10 +3,11 @@
 // hour or a machine that swaps).
 //
 // The estimate, in bytes, is the sum of four terms:
-//   pixels    W * H * (bins + 13) * 4: per pixel, `bins` spectral floats plus 5 film totals
-//             (radiance, luminance, X, Y, Z) and the image's 8 planes (radiance, luminance,
-//             X, Y, Z, R, G, B), all 32-bit floats (the film stores float and becomes the
-//             image's buffers without a copy);
+//   pixels    W * H * (2 * bins + 15) * 4: per pixel, the progressive sums of
+//             transport/camera_accumulator.h (2 * bins floats, sums and weights, and 5 double
+//             totals = 10 floats) plus, while they become the film, its 5 float totals. The
+//             image that follows (bins + 5 totals + 8 planes) reuses the bin sums' buffer and
+//             is smaller;
 //   writer    what the EXR writer holds while it compresses (exrWriterBufferBytes: a few chunks
 //             of rows of every channel per thread; 0 when no EXR is written);
 //   geometry  kGeometryBytesPerTriangle per scene triangle: reading the OBJ, the mesh's arrays
@@ -38,8 +39,10 @@ class Scene;
 
 inline constexpr uint64_t kGeometryBytesPerTriangle = 400;
 inline constexpr uint64_t kFixedOverheadBytes = 160ull << 20;  // 160 MiB
-// Floats per pixel besides the bins: 5 film totals and 8 image planes.
-inline constexpr uint64_t kFloatsPerPixelBesidesBins = 13;
+// Floats per pixel: 2 per bin (sums and weights), and 15 besides: 5 double totals (10 floats)
+// and the film's 5 float totals.
+inline constexpr uint64_t kFloatsPerBin = 2;
+inline constexpr uint64_t kFloatsPerPixelBesidesBins = 15;
 
 struct RenderMemoryEstimate {
     uint64_t pixels_bytes = 0;

@@ -39,6 +39,19 @@ std::vector<SensorResult> runSensors(const LoadedScene& s, const RunOverrides& o
                            [&](uint64_t done, uint64_t total) { bar.update(done, total); });
 }
 
+FilmMetadata filmMetadata(const LoadedScene& s, const RunOverrides& o, int spp) {
+    FilmMetadata meta;
+    meta.spp = spp;
+    meta.spp_requested = effectiveSpp(s, o);
+    meta.seed = effectiveSeed(s, o);
+    meta.min_nm = s.spectral.min_nm;
+    meta.max_nm = s.spectral.max_nm;
+    meta.max_depth = s.max_depth;
+    meta.wavelengths_per_sample = s.spectral.wavelengths_per_sample;
+    meta.sampler = s.sampler == SamplerKind::Sobol ? "sobol" : "independent";
+    return meta;
+}
+
 SpectralImage renderImage(const LoadedScene& s, const RunOverrides& o, RenderStats* stats,
                           const ProgressCallback& progress) {
     const CameraSpec& c = *s.camera;
@@ -51,13 +64,7 @@ SpectralImage renderImage(const LoadedScene& s, const RunOverrides& o, RenderSta
     const RenderStats r =
         renderCamera(*s.scene, camera, pathSettings(s), spp, seed, o.threads, film, progress);
     if (stats) stats->seconds += r.seconds, stats->rays += r.rays, stats->samples += r.samples;
-    const FilmMetadata meta{spp,
-                            seed,
-                            s.spectral.min_nm,
-                            s.spectral.max_nm,
-                            s.max_depth,
-                            s.spectral.wavelengths_per_sample,
-                            s.sampler == SamplerKind::Sobol ? "sobol" : "independent"};
+    const FilmMetadata meta = filmMetadata(s, o, spp);
     return filmToImage(std::move(film), meta);
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scene_io/scene_loader.h"
+#include "picture_io/film_image.h"
 #include "picture_io/spectral_image.h"
 #include "transport/renderer.h"
 #include "transport/sensor.h"
@@ -31,6 +32,9 @@ uint64_t effectiveSeed(const LoadedScene& s, const RunOverrides& o);
 // Shows a progress bar on stderr when it is a terminal and not o.quiet.
 std::vector<SensorResult> runSensors(const LoadedScene& s, const RunOverrides& o,
                                      RenderStats* stats);
+
+// The EXR header facts of a render of `spp` samples per pixel (film_image.h).
+FilmMetadata filmMetadata(const LoadedScene& s, const RunOverrides& o, int spp);
 
 // Renders the scene's camera (which must exist) into the EXR image of SPEC.md section 4.
 SpectralImage renderImage(const LoadedScene& s, const RunOverrides& o, RenderStats* stats,

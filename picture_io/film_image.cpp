@@ -57,6 +57,11 @@ SpectralImage filmToImage(Film&& film, const FilmMetadata& meta) {
     auto& a = image.attributes();
     a["software"] = "candela";
     a["spp"] = std::to_string(meta.spp);
+    if (meta.spp_requested != 0 && meta.spp_requested != meta.spp) {
+        // A partial result (SPEC.md section 8): what was asked for and why it ended early.
+        a["sppRequested"] = std::to_string(meta.spp_requested);
+        a["stoppedEarly"] = meta.stopped.empty() ? "yes" : meta.stopped;
+    }
     a["seed"] = std::to_string(meta.seed);
     a["wavelengthRange_nm"] = number(meta.min_nm) + " " + number(meta.max_nm);
     a["spectralBinWidth_nm"] = number(b.width_nm());

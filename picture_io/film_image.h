@@ -14,7 +14,9 @@
 namespace candela {
 
 struct FilmMetadata {
-    int spp = 0;
+    int spp = 0;            // samples per pixel in the image
+    int spp_requested = 0;  // what the run asked for (0: the same as spp)
+    std::string stopped;    // why a run ended before spp_requested ("time limit", "SIGINT", ...)
     uint64_t seed = 0;
     double min_nm = 360, max_nm = 830;
     int max_depth = 0;

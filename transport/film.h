@@ -10,11 +10,13 @@
 //    linearly between the nearest bins that have one, so a flat spectrum reads flat in every
 //    bin. The estimate is consistent, not unbiased: its bias falls as 1/n with the samples in
 //    the bin. (With the Sobol sampler and 16 spp, every 10 nm bin of 360-830 nm has a sample.)
-// Pixels are written once, when their samples are done (renderer.cpp accumulates in double).
+// Pixels are written once, when their samples are done (camera_accumulator.h keeps the sums
+// between progressive passes).
 // Memory: width * height * (5 + bins) floats.
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "transport/spectral_estimator.h"
@@ -31,6 +33,14 @@ class Film {
           binning_(estimator.binning()),
           totals_(static_cast<size_t>(width) * height * kTotals, 0.0f),
           spectral_(static_cast<size_t>(width) * height * binning_.count(), 0.0f) {}
+    // Adopts finished buffers (camera_accumulator.h): kTotals and binning.count() per pixel.
+    Film(int width, int height, const SpectralBinning& binning, std::vector<float>&& totals,
+         std::vector<float>&& spectral)
+        : width_(width),
+          height_(height),
+          binning_(binning),
+          totals_(std::move(totals)),
+          spectral_(std::move(spectral)) {}
 
     int width() const { return width_; }
     int height() const { return height_; }

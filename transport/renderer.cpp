@@ -1,51 +1,29 @@
 #include "transport/renderer.h"
 
-#include <tbb/blocked_range2d.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <numeric>
 #include <vector>
 
 namespace candela {
 
-namespace {
-
-// The per-bin means of film.h from a pixel's sums; a bin without samples takes the value of the
-// straight line between the nearest bins on either side that have one (the nearest one's value
-// beyond the last).
-void binMeans(const double* bin_sum, const double* bin_weight, int bins, float* out) {
-    int previous = -1;  // last bin with a sample
-    for (int b = 0; b <= bins; ++b) {
-        if (b < bins && !(bin_weight[b] > 0)) continue;
-        const double here = b < bins ? bin_sum[b] / bin_weight[b] : 0;
-        const double before = previous >= 0 ? bin_sum[previous] / bin_weight[previous] : here;
-        // Fill the gap (previous, b) between two sampled bins, or up to the ends.
-        for (int g = previous + 1; g < b; ++g) {
-            double v;
-            if (previous < 0)
-                v = here;
-            else if (b == bins)
-                v = before;
-            else
-                v = before + (here - before) * (g - previous) / static_cast<double>(b - previous);
-            out[g] = static_cast<float>(v);
-        }
-        if (b < bins) out[b] = static_cast<float>(here);
-        previous = b;
-    }
-    if (previous < 0)
-        for (int b = 0; b < bins; ++b) out[b] = 0;  // no sample at all (all lanes zero-pdf)
+std::vector<int> allTiles(const CameraAccumulator& sums) {
+    std::vector<int> ids(sums.tiles().size());
+    std::iota(ids.begin(), ids.end(), 0);
+    return ids;
 }
 
-}  // namespace
-
-RenderStats renderCamera(const Scene& scene, const PerspectiveCamera& camera,
-                         const PathSettings& path_settings, int spp, uint64_t seed, int threads,
-                         Film& film, const ProgressCallback& progress) {
+RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera,
+                             const PathSettings& path_settings, int spp, uint64_t seed,
+                             int threads, int sample_begin, int sample_end,
+                             const std::vector<int>& tile_ids, CameraAccumulator& sums,
+                             const ProgressCallback& progress) {
     const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<tbb::global_control> limit;
     if (threads > 0)
@@ -54,53 +32,76 @@ RenderStats renderCamera(const Scene& scene, const PerspectiveCamera& camera,
 
     const PathTracer tracer(scene, path_settings);
     const SpectralEstimator estimator(scene.spectral().min_nm, scene.spectral().max_nm,
-                                      film.binning().width_nm());
-    const int w = camera.width(), h = camera.height();
-    const uint64_t total = static_cast<uint64_t>(w) * h;
+                                      sums.binning().width_nm());
+    const int w = camera.width();
+    uint64_t total = 0;
+    for (int t : tile_ids)
+        total += static_cast<uint64_t>(sums.tiles()[t].x1 - sums.tiles()[t].x0) *
+                 (sums.tiles()[t].y1 - sums.tiles()[t].y0);
     std::atomic<uint64_t> done{0};
     tbb::enumerable_thread_specific<uint64_t> rays(0);
 
-    const int bins = film.binning().count();
+    const int bins = sums.binning().count();
     const double lane_step = laneStepFor(spp, scene.wavelengthSampler().activeLanes());
-    tbb::parallel_for(
-        tbb::blocked_range2d<int>(0, h, 16, 0, w, 16), [&](const tbb::blocked_range2d<int>& tile) {
-            const uint64_t rays_before = PathTracer::raysTracedOnThisThread();
-            // One pixel's sums in double: totals, then bin sums, then bin weights.
-            std::vector<double> sums(Film::kTotals + 2 * static_cast<size_t>(bins));
-            double* totals = sums.data();
-            double* bin_sum = totals + Film::kTotals;
-            double* bin_weight = bin_sum + bins;
-            for (int y = tile.rows().begin(); y < tile.rows().end(); ++y) {
-                for (int x = tile.cols().begin(); x < tile.cols().end(); ++x) {
-                    std::fill(sums.begin(), sums.end(), 0.0);
-                    const uint64_t pixel_index = static_cast<uint64_t>(y) * w + x;
-                    for (int s = 0; s < spp; ++s) {
-                        Sampler sampler(path_settings.sampler, seed, pixel_index,
-                                        static_cast<uint64_t>(s));
-                        SampledWavelengths wl =
-                            scene.wavelengthSampler().sample(sampler.wavelengthU(), lane_step);
-                        const Sample2D u = sampler.get2D();
-                        const SampledSpectrum L =
-                            tracer.radiance(camera.generateRay(x + u.u, y + u.v), wl, sampler);
-                        estimator.accumulateTotals(L, wl, totals);
-                        estimator.accumulateBinMeans(L, wl, bin_sum, bin_weight);
-                    }
-                    float* out_totals = film.totals(x, y);
-                    for (int i = 0; i < Film::kTotals; ++i)
-                        out_totals[i] = static_cast<float>(totals[i] / spp);
-                    binMeans(bin_sum, bin_weight, bins, film.spectral(x, y));
+    tbb::parallel_for(size_t(0), tile_ids.size(), [&](size_t k) {
+        const ImageTile& tile = sums.tiles()[tile_ids[k]];
+        const uint64_t rays_before = PathTracer::raysTracedOnThisThread();
+        // This pass's bin sums of one pixel in double, and the bins it touched (a pass of n
+        // samples touches at most 4n bins, so the per-pass cost does not grow with the bins).
+        std::vector<double> bin_sum(bins, 0.0), bin_weight(bins, 0.0);
+        std::vector<int> touched;
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            for (int x = tile.x0; x < tile.x1; ++x) {
+                double* totals = sums.totals(x, y);
+                const uint64_t pixel_index = static_cast<uint64_t>(y) * w + x;
+                for (int s = sample_begin; s < sample_end; ++s) {
+                    Sampler sampler(path_settings.sampler, seed, pixel_index,
+                                    static_cast<uint64_t>(s));
+                    SampledWavelengths wl =
+                        scene.wavelengthSampler().sample(sampler.wavelengthU(), lane_step);
+                    const Sample2D u = sampler.get2D();
+                    const SampledSpectrum L =
+                        tracer.radiance(camera.generateRay(x + u.u, y + u.v), wl, sampler);
+                    estimator.accumulateTotals(L, wl, totals);
+                    for (int i = 0; i < SampledWavelengths::N; ++i)
+                        if (wl.pdf(i) > 0) {
+                            const int b = estimator.binning().binOf(wl.lambda_nm(i));
+                            if (bin_weight[b] == 0) touched.push_back(b);
+                        }
+                    estimator.accumulateBinMeans(L, wl, bin_sum.data(), bin_weight.data());
                 }
+                // Into the float sums in a fixed order (the touched bins in ascending order).
+                std::sort(touched.begin(), touched.end());
+                touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+                float* out_sum = sums.binSum(x, y);
+                float* out_weight = sums.binWeight(x, y);
+                for (int b : touched) {
+                    out_sum[b] = static_cast<float>(out_sum[b] + bin_sum[b]);
+                    out_weight[b] = static_cast<float>(out_weight[b] + bin_weight[b]);
+                    bin_sum[b] = bin_weight[b] = 0;
+                }
+                touched.clear();
             }
-            rays.local() += PathTracer::raysTracedOnThisThread() - rays_before;
-            const uint64_t n = done +=
-                static_cast<uint64_t>(tile.rows().size()) * tile.cols().size();
-            if (progress) progress(n, total);
-        });
+        }
+        rays.local() += PathTracer::raysTracedOnThisThread() - rays_before;
+        const uint64_t n = done += static_cast<uint64_t>(tile.x1 - tile.x0) * (tile.y1 - tile.y0);
+        if (progress) progress(n, total);
+    });
 
     RenderStats stats;
     stats.rays = rays.combine([](uint64_t a, uint64_t b) { return a + b; });
-    stats.samples = total * spp;
+    stats.samples = total * static_cast<uint64_t>(sample_end - sample_begin);
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return stats;
+}
+
+RenderStats renderCamera(const Scene& scene, const PerspectiveCamera& camera,
+                         const PathSettings& path, int spp, uint64_t seed, int threads, Film& film,
+                         const ProgressCallback& progress) {
+    CameraAccumulator sums(camera.width(), camera.height(), film.binning());
+    const RenderStats stats = renderCameraPass(scene, camera, path, spp, seed, threads, 0, spp,
+                                               allTiles(sums), sums, progress);
+    film = std::move(sums).finish(spp);
     return stats;
 }
 

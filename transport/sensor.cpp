@@ -9,7 +9,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <cstring>
 #include <memory>
+#include <stdexcept>
 
 #include "spectral/constants.h"
 #include "spectral/human_response.h"
@@ -148,37 +150,231 @@ std::vector<Vec3> gridCellCentres(const SensorGrid& g) {
     return pts;
 }
 
-std::vector<SensorResult> evaluateSensors(const Scene& scene,
-                                          const std::vector<SensorSpec>& sensors,
-                                          const SensorSettings& settings, RenderStats* stats,
-                                          const ProgressCallback& progress) {
+namespace {
+
+// One sensor point's sums: the sample count, the totals, the spectral record and, for the
+// standard errors, per-replicate tallies (Sobol) or per-sample statistics (independent).
+struct PointSums {
+    double done = 0;
+    double sum_e = 0, sum_v = 0;
+    std::array<double, kWeightingCount> sum_w{};
+    std::vector<double> record;
+    std::vector<Tally> tallies;  // Sobol: one per replicate
+    ReplicateStats stats;        // independent: every sample is a replicate
+};
+
+// Doubles in a PointSums, for packing: done, 2 sums, weightings, record, tallies, stats.
+constexpr size_t kTallyDoubles = 3 + kWeightingCount;
+constexpr size_t kStatsDoubles = 6 + 2 * kWeightingCount;
+
+}  // namespace
+
+struct SensorAccumulator::Impl {
+    const Scene* scene;
+    std::vector<SensorSpec> sensors;
+    SensorSettings settings;
+    SpectralEstimator estimator;
+    struct Job {
+        size_t sensor, point;
+        int spp;
+    };
+    std::vector<Job> jobs;
+    std::vector<PointSums> sums;
+    bool sobol;
+    std::unique_ptr<PathTracer> tracer;
+
+    Impl(const Scene& sc, const std::vector<SensorSpec>& ss, const SensorSettings& st)
+        : scene(&sc),
+          sensors(ss),
+          settings(st),
+          estimator(sc.spectral().min_nm, sc.spectral().max_nm, st.bin_nm),
+          sobol(st.path.sampler == SamplerKind::Sobol),
+          tracer(std::make_unique<PathTracer>(sc, st.path)) {
+        for (size_t i = 0; i < sensors.size(); ++i) {
+            const SensorSpec& s = sensors[i];
+            const size_t n = s.type == SensorSpec::Type::Irradiance ? s.points.size() : 1;
+            const int spp = (s.spp > 0 && !settings.spp_overrides_sensors) ? s.spp : settings.spp;
+            for (size_t p = 0; p < n; ++p) jobs.push_back({i, p, spp});
+        }
+        sums.resize(jobs.size());
+        for (size_t j = 0; j < jobs.size(); ++j) {
+            sums[j].record.assign(estimator.recordSize(), 0.0);
+            if (sobol) sums[j].tallies.resize(replicates(j));
+        }
+    }
+    int replicates(size_t j) const {
+        return sobol ? std::min(kSobolReplicates, jobs[j].spp) : jobs[j].spp;
+    }
+    size_t packedDoubles(size_t j) const {
+        return 3 + kWeightingCount + sums[j].record.size() +
+               sums[j].tallies.size() * kTallyDoubles + kStatsDoubles;
+    }
+    void advance(size_t j, int target);
+};
+
+void SensorAccumulator::Impl::advance(size_t j, int target) {
+    const Job& job = jobs[j];
+    const SensorSpec& s = sensors[job.sensor];
+    PointSums& ps = sums[j];
+    const size_t p = job.point;
+    // Stream ids: sensor index in the high bits, point in the low bits, away from pixels.
+    const uint64_t stream = (0x5E0ull << 48) ^ (static_cast<uint64_t>(job.sensor) << 32) ^ p;
+    const int replicate_count = replicates(j);
+    const int per_replicate = (job.spp + replicate_count - 1) / replicate_count;
+    const double lane_step =
+        sobol ? laneStepFor(per_replicate, scene->wavelengthSampler().activeLanes()) : 0.0;
+    for (int k = static_cast<int>(ps.done); k < target; ++k) {
+        // Sobol: sample k is sample k / R of replicate k mod R (each replicate its own stream,
+        // scrambled independently); independent: the stream of the point, sample k.
+        const int replicate = sobol ? k % replicate_count : k;
+        Sampler sampler = sobol ? Sampler(SamplerKind::Sobol, settings.seed,
+                                          stream ^ (static_cast<uint64_t>(replicate) << 59),
+                                          static_cast<uint64_t>(k / replicate_count))
+                                : Sampler::independent(settings.seed, stream,
+                                                       static_cast<uint64_t>(k));
+        SampledWavelengths wl = scene->wavelengthSampler().sample(sampler.wavelengthU(), lane_step);
+        SampledSpectrum value;
+        if (s.type == SensorSpec::Type::Irradiance) {
+            value = tracer->irradiance(s.points[p], s.normal, wl, sampler, true);
+        } else {
+            Ray ray;
+            ray.origin = s.position;
+            ray.direction = s.direction;
+            value = tracer->radiance(ray, wl, sampler);
+        }
+        estimator.accumulate(value, wl, ps.record.data());
+        double e, v, w[kWeightingCount];
+        estimator.totals(value, wl, &e, &v);
+        estimator.weightedTotals(value, wl, w);
+        Tally one{1, e, v, {}};
+        for (int q = 0; q < kWeightingCount; ++q) one.w[q] = w[q], ps.sum_w[q] += w[q];
+        ps.sum_e += e, ps.sum_v += v;
+        if (!sobol) {
+            ps.stats.add(one);
+            continue;
+        }
+        Tally& t = ps.tallies[replicate];
+        t.n += 1, t.e += e, t.v += v;
+        for (int q = 0; q < kWeightingCount; ++q) t.w[q] += w[q];
+    }
+    ps.done = std::max<double>(ps.done, target);
+}
+
+SensorAccumulator::SensorAccumulator(const Scene& scene, const std::vector<SensorSpec>& sensors,
+                                     const SensorSettings& settings)
+    : impl_(std::make_unique<Impl>(scene, sensors, settings)) {}
+SensorAccumulator::~SensorAccumulator() = default;
+SensorAccumulator::SensorAccumulator(SensorAccumulator&&) noexcept = default;
+SensorAccumulator& SensorAccumulator::operator=(SensorAccumulator&&) noexcept = default;
+
+size_t SensorAccumulator::jobCount() const { return impl_->jobs.size(); }
+int SensorAccumulator::jobSpp(size_t job) const { return impl_->jobs.at(job).spp; }
+int SensorAccumulator::maxSpp() const {
+    int m = 0;
+    for (const auto& j : impl_->jobs) m = std::max(m, j.spp);
+    return m;
+}
+
+std::vector<size_t> allJobs(const SensorAccumulator& sums) {
+    std::vector<size_t> ids(sums.jobCount());
+    for (size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+    return ids;
+}
+
+void SensorAccumulator::runPass(const PassPlan& plan, int pass, const std::vector<size_t>& jobs,
+                                RenderStats* stats, const ProgressCallback& progress) {
     const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<tbb::global_control> limit;
-    if (settings.threads > 0)
+    if (impl_->settings.threads > 0)
         limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                      settings.threads);
-    const PathTracer tracer(scene, settings.path);
-    const SpectralEstimator estimator(scene.spectral().min_nm, scene.spectral().max_nm,
-                                      settings.bin_nm);
-    const SpectralBinning& bins = estimator.binning();
+                                                      impl_->settings.threads);
+    tbb::enumerable_thread_specific<uint64_t> rays(0), samples(0);
+    std::atomic<uint64_t> done{0};
+    tbb::parallel_for(size_t(0), jobs.size(), [&](size_t i) {
+        const size_t j = jobs[i];
+        const uint64_t rays_before = PathTracer::raysTracedOnThisThread();
+        const double before = impl_->sums[j].done;
+        impl_->advance(j, plan.samplesAfter(impl_->jobs[j].spp, pass));
+        samples.local() += static_cast<uint64_t>(impl_->sums[j].done - before);
+        rays.local() += PathTracer::raysTracedOnThisThread() - rays_before;
+        const uint64_t n_done = ++done;
+        if (progress) progress(n_done, jobs.size());
+    });
+    if (stats) {
+        stats->rays += rays.combine([](uint64_t a, uint64_t b) { return a + b; });
+        stats->samples += samples.combine([](uint64_t a, uint64_t b) { return a + b; });
+        stats->seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+}
 
+std::vector<char> SensorAccumulator::pack(const std::vector<size_t>& jobs) const {
+    std::vector<double> out;
+    for (size_t j : jobs) {
+        const PointSums& ps = impl_->sums.at(j);
+        out.push_back(ps.done);
+        out.push_back(ps.sum_e);
+        out.push_back(ps.sum_v);
+        out.insert(out.end(), ps.sum_w.begin(), ps.sum_w.end());
+        out.insert(out.end(), ps.record.begin(), ps.record.end());
+        for (const Tally& t : ps.tallies) {
+            out.push_back(t.n), out.push_back(t.e), out.push_back(t.v);
+            out.insert(out.end(), t.w.begin(), t.w.end());
+        }
+        const ReplicateStats& r = ps.stats;
+        for (double v : {static_cast<double>(r.count), r.e, r.e2, r.v, r.v2, r.v_scotopic})
+            out.push_back(v);
+        out.insert(out.end(), r.w.begin(), r.w.end());
+        out.insert(out.end(), r.w2.begin(), r.w2.end());
+    }
+    std::vector<char> bytes(out.size() * sizeof(double));
+    std::memcpy(bytes.data(), out.data(), bytes.size());
+    return bytes;
+}
+
+void SensorAccumulator::unpack(const std::vector<size_t>& jobs, const std::vector<char>& bytes) {
+    size_t need = 0;
+    for (size_t j : jobs) need += impl_->packedDoubles(j);
+    if (bytes.size() != need * sizeof(double))
+        throw std::runtime_error("sensor sums of " + std::to_string(bytes.size()) +
+                                 " bytes where the points need " +
+                                 std::to_string(need * sizeof(double)));
+    std::vector<double> in(need);
+    std::memcpy(in.data(), bytes.data(), bytes.size());
+    const double* v = in.data();
+    for (size_t j : jobs) {
+        PointSums& ps = impl_->sums[j];
+        ps.done = *v++, ps.sum_e = *v++, ps.sum_v = *v++;
+        for (double& w : ps.sum_w) w = *v++;
+        for (double& r : ps.record) r = *v++;
+        for (Tally& t : ps.tallies) {
+            t.n = *v++, t.e = *v++, t.v = *v++;
+            for (double& w : t.w) w = *v++;
+        }
+        ReplicateStats& r = ps.stats;
+        r.count = static_cast<int>(*v++);
+        r.e = *v++, r.e2 = *v++, r.v = *v++, r.v2 = *v++, r.v_scotopic = *v++;
+        for (double& w : r.w) w = *v++;
+        for (double& w : r.w2) w = *v++;
+    }
+}
+
+std::vector<SensorResult> SensorAccumulator::finish() const {
+    const Impl& m = *impl_;
+    const Scene& scene = *m.scene;
+    const PathTracer tracer(scene, m.settings.path);
+    const SpectralBinning& bins = m.estimator.binning();
     std::vector<DeltaIntegrals> deltas;
     for (const auto& light : scene.lights())
         if (const Spectrum* s = light->deltaSpectrum())
             deltas.push_back(integrateDelta(*light, *s, scene, bins));
 
-    // One flat list of (sensor, point) jobs so the work spreads over threads evenly.
-    struct Job {
-        size_t sensor, point;
-    };
-    std::vector<Job> jobs;
-    std::vector<SensorResult> results(sensors.size());
-    for (size_t i = 0; i < sensors.size(); ++i) {
-        const SensorSpec& s = sensors[i];
+    std::vector<SensorResult> results(m.sensors.size());
+    for (size_t i = 0; i < m.sensors.size(); ++i) {
+        const SensorSpec& s = m.sensors[i];
         const size_t n = s.type == SensorSpec::Type::Irradiance ? s.points.size() : 1;
         SensorResult& r = results[i];
         r.spec = s;
-        r.spp = (s.spp > 0 && !settings.spp_overrides_sensors) ? s.spp : settings.spp;
         r.radiometric.assign(n, 0), r.photometric.assign(n, 0);
         r.radiometric_stderr.assign(n, 0), r.photometric_stderr.assign(n, 0);
         r.spectral.assign(n, std::vector<double>(bins.count(), 0));
@@ -188,74 +384,26 @@ std::vector<SensorResult> evaluateSensors(const Scene& scene,
         }
         for (int b = 0; b < bins.count(); ++b) r.bin_centres_nm.push_back(bins.center_nm(b));
         r.bin_width_nm = bins.width_nm();
-        for (size_t p = 0; p < n; ++p) jobs.push_back({i, p});
     }
-
-    tbb::enumerable_thread_specific<uint64_t> rays(0);
-    std::atomic<uint64_t> done{0};
-    tbb::parallel_for(size_t(0), jobs.size(), [&](size_t j) {
-        const uint64_t rays_before = PathTracer::raysTracedOnThisThread();
-        const SensorSpec& s = sensors[jobs[j].sensor];
-        SensorResult& r = results[jobs[j].sensor];
-        const size_t p = jobs[j].point;
-        // Stream ids: sensor index in the high bits, point in the low bits, away from pixels.
-        const uint64_t stream =
-            (0x5E0ull << 48) ^ (static_cast<uint64_t>(jobs[j].sensor) << 32) ^ p;
-        std::vector<double> record(estimator.recordSize(), 0.0);
-        const bool sobol = settings.path.sampler == SamplerKind::Sobol;
-        const int replicates = sobol ? std::min(kSobolReplicates, r.spp) : r.spp;
-        const int per_replicate = (r.spp + replicates - 1) / replicates;
-        const double lane_step =
-            sobol ? laneStepFor(per_replicate, scene.wavelengthSampler().activeLanes()) : 0.0;
-        std::vector<Tally> tallies(sobol ? replicates : 0);
-        ReplicateStats stats_of;
-        double sum_e = 0, sum_v = 0;
-        std::array<double, kWeightingCount> sum_w{};
-        for (int k = 0; k < r.spp; ++k) {
-            // Sobol: sample k is sample k / R of replicate k mod R (each replicate its own stream,
-            // scrambled independently); independent: the stream of the point, sample k.
-            const int replicate = sobol ? k % replicates : k;
-            Sampler sampler = sobol ? Sampler(SamplerKind::Sobol, settings.seed,
-                                              stream ^ (static_cast<uint64_t>(replicate) << 59),
-                                              static_cast<uint64_t>(k / replicates))
-                                    : Sampler::independent(settings.seed, stream,
-                                                           static_cast<uint64_t>(k));
-            SampledWavelengths wl =
-                scene.wavelengthSampler().sample(sampler.wavelengthU(), lane_step);
-            SampledSpectrum value;
-            if (s.type == SensorSpec::Type::Irradiance) {
-                value = tracer.irradiance(s.points[p], s.normal, wl, sampler, true);
-            } else {
-                Ray ray;
-                ray.origin = s.position;
-                ray.direction = s.direction;
-                value = tracer.radiance(ray, wl, sampler);
-            }
-            estimator.accumulate(value, wl, record.data());
-            double e, v, w[kWeightingCount];
-            estimator.totals(value, wl, &e, &v);
-            estimator.weightedTotals(value, wl, w);
-            Tally one{1, e, v, {}};
-            for (int q = 0; q < kWeightingCount; ++q) one.w[q] = w[q], sum_w[q] += w[q];
-            sum_e += e, sum_v += v;
-            if (!sobol) {
-                stats_of.add(one);
-                continue;
-            }
-            Tally& t = tallies[replicate];
-            t.n += 1, t.e += e, t.v += v;
-            for (int q = 0; q < kWeightingCount; ++q) t.w[q] += w[q];
-        }
-        for (const Tally& t : tallies) stats_of.add(t);
-        const double n = r.spp;
-        r.radiometric[p] = sum_e / n;
-        r.photometric[p] = sum_v / n;
+    for (size_t j = 0; j < m.jobs.size(); ++j) {
+        const auto& job = m.jobs[j];
+        const SensorSpec& s = m.sensors[job.sensor];
+        SensorResult& r = results[job.sensor];
+        const size_t p = job.point;
+        const PointSums& ps = m.sums[j];
+        r.spp = static_cast<int>(ps.done);
+        ReplicateStats stats_of = ps.stats;
+        for (const Tally& t : ps.tallies)
+            if (t.n > 0) stats_of.add(t);
+        const double n = ps.done > 0 ? ps.done : 1;
+        r.radiometric[p] = ps.sum_e / n;
+        r.photometric[p] = ps.sum_v / n;
         r.radiometric_stderr[p] = stats_of.stderrOf(stats_of.e, stats_of.e2);
         r.photometric_stderr[p] = stats_of.stderrOf(stats_of.v, stats_of.v2);
         for (int b = 0; b < bins.count(); ++b)
-            r.spectral[p][b] = record[SpectralEstimator::kFirstBin + b] / n;
+            r.spectral[p][b] = ps.record[SpectralEstimator::kFirstBin + b] / n;
         for (int q = 0; q < kWeightingCount; ++q) {
-            r.weighted[q][p] = sum_w[q] / n;
+            r.weighted[q][p] = ps.sum_w[q] / n;
             r.weighted_stderr[q][p] = stats_of.stderrOf(stats_of.w[q], stats_of.w2[q]);
         }
         if (s.type == SensorSpec::Type::Irradiance) {
@@ -282,19 +430,18 @@ std::vector<SensorResult> evaluateSensors(const Scene& scene,
             r.mesopic.assign(1, l);
             r.mesopic_stderr.assign(1, s_l);
         }
-        rays.local() += PathTracer::raysTracedOnThisThread() - rays_before;
-        const uint64_t n_done = ++done;
-        if (progress) progress(n_done, jobs.size());
-    });
-
-    if (stats) {
-        stats->rays += rays.combine([](uint64_t a, uint64_t b) { return a + b; });
-        for (const auto& r : results)
-            stats->samples += static_cast<uint64_t>(r.spp) * r.radiometric.size();
-        stats->seconds +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     return results;
+}
+
+std::vector<SensorResult> evaluateSensors(const Scene& scene,
+                                          const std::vector<SensorSpec>& sensors,
+                                          const SensorSettings& settings, RenderStats* stats,
+                                          const ProgressCallback& progress) {
+    SensorAccumulator sums(scene, sensors, settings);
+    const PassPlan one_pass{1};
+    sums.runPass(one_pass, 1, allJobs(sums), stats, progress);
+    return sums.finish();
 }
 
 }  // namespace candela

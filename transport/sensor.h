@@ -10,11 +10,13 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "geometry/vec3.h"
+#include "transport/pass_plan.h"
 #include "transport/path_tracer.h"
 #include "transport/renderer.h"
 #include "transport/scene.h"
@@ -70,7 +72,47 @@ struct SensorSettings {
     bool spp_overrides_sensors = false;
 };
 
-// progress(done, total) counts sensor points; it is called from worker threads (may be empty).
+// The running sums of every sensor point between progressive passes (pass_plan.h): what is
+// needed to go on or to finish. Points are "jobs", numbered sensor by sensor, point by point
+// (MPI ranks own jobs by number). Each job's sums are doubles, added in sample order, so the
+// results do not depend on how the samples were cut into passes or spread over processes.
+class SensorAccumulator {
+  public:
+    SensorAccumulator(const Scene& scene, const std::vector<SensorSpec>& sensors,
+                      const SensorSettings& settings);
+    ~SensorAccumulator();
+    SensorAccumulator(SensorAccumulator&&) noexcept;
+    SensorAccumulator& operator=(SensorAccumulator&&) noexcept;
+
+    size_t jobCount() const;
+    // The spp of a job (its sensor's, or settings.spp) and the largest of them.
+    int jobSpp(size_t job) const;
+    int maxSpp() const;
+
+    // One pass: brings each of `jobs` to plan.samplesAfter(jobSpp, pass) samples.
+    // progress counts these jobs. Adds rays and samples (and seconds) to *stats if given.
+    void runPass(const PassPlan& plan, int pass, const std::vector<size_t>& jobs,
+                 RenderStats* stats = nullptr, const ProgressCallback& progress = {});
+
+    // The sums of `jobs` as bytes (checkpoints, MPI gathering) and back; unpack throws
+    // std::runtime_error on a size that does not fit.
+    std::vector<char> pack(const std::vector<size_t>& jobs) const;
+    void unpack(const std::vector<size_t>& jobs, const std::vector<char>& bytes);
+
+    // Results of the samples so far (each sensor's spp = its samples so far), with the exact
+    // direct light of point, spot and distant lights added.
+    std::vector<SensorResult> finish() const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Every job id of an accumulator, 0 .. jobs - 1.
+std::vector<size_t> allJobs(const SensorAccumulator& sums);
+
+// All sensors to their spp in one pass. progress(done, total) counts sensor points; it is called
+// from worker threads (may be empty).
 std::vector<SensorResult> evaluateSensors(const Scene& scene,
                                           const std::vector<SensorSpec>& sensors,
                                           const SensorSettings& settings,

@@ -14,17 +14,17 @@ using namespace candela::test;
 using Catch::Matchers::Contains;
 
 TEST_CASE("the render memory estimate is pixels + geometry + writer + fixed, by hand", "[app]") {
-    // 1920 * 1080 = 2,073,600 pixels; 470 bins + 13 = 483 floats of 4 bytes:
-    // 2,073,600 * 483 * 4 = 4,006,195,200 bytes.
+    // 1920 * 1080 = 2,073,600 pixels; 2 * 470 bins + 15 = 955 floats of 4 bytes:
+    // 2,073,600 * 955 * 4 = 7,921,152,000 bytes.
     const RenderMemoryEstimate e = estimateRenderMemory(1920, 1080, 470, 1000, 12345);
-    CHECK(e.pixels_bytes == 4006195200ull);
+    CHECK(e.pixels_bytes == 7921152000ull);
     CHECK(e.geometry_bytes == 1000 * 400ull);      // 400 bytes per triangle
     CHECK(e.fixed_bytes == 160ull * 1024 * 1024);  // 167,772,160
     CHECK(e.writer_bytes == 12345);
-    // 4,006,195,200 + 400,000 + 167,772,160 + 12,345
-    CHECK(e.total() == 4174379705ull);
-    // 10 nm bins: 47 + 13 = 60 floats: 2,073,600 * 240 = 497,664,000 bytes of pixels.
-    CHECK(estimateRenderMemory(1920, 1080, 47, 0, 0).pixels_bytes == 497664000ull);
+    // 7,921,152,000 + 400,000 + 167,772,160 + 12,345
+    CHECK(e.total() == 8089336505ull);
+    // 10 nm bins: 2 * 47 + 15 = 109 floats: 2,073,600 * 436 = 904,089,600 bytes of pixels.
+    CHECK(estimateRenderMemory(1920, 1080, 47, 0, 0).pixels_bytes == 904089600ull);
 }
 
 TEST_CASE("the render memory estimate saturates instead of wrapping", "[app]") {
@@ -58,28 +58,28 @@ TEST_CASE("cgroup headroom is limit minus usage, none without a limit", "[app]")
 }
 
 TEST_CASE("the refusal compares what is still to come with what is available", "[app]") {
-    const RenderMemoryEstimate e = estimateRenderMemory(1920, 1080, 470, 0, 0);  // 4.17 GB
+    const RenderMemoryEstimate e = estimateRenderMemory(1920, 1080, 470, 0, 0);  // 8.09 GB
     const AvailableMemory three_GB{3000000000ull, "MemAvailable in /proc/meminfo"};
     const auto m = memoryRefusal("scene.json", 1920, 1080, 470, e, 0, three_GB);
     REQUIRE(m.has_value());
     CHECK_THAT(*m, Contains("scene.json"));
-    CHECK_THAT(*m, Contains("4.17 GB"));  // the estimate
-    CHECK_THAT(*m, Contains("4.01 GB for 1920x1080 pixels x (470 bins + 13) floats"));
+    CHECK_THAT(*m, Contains("8.09 GB"));  // the estimate
+    CHECK_THAT(*m, Contains("7.92 GB for 1920x1080 pixels x (2 x 470 bins + 15) floats"));
     CHECK_THAT(*m, Contains("only 3 GB is available (MemAvailable in /proc/meminfo)"));
     CHECK_THAT(*m, Contains("camera.width"));
     CHECK_THAT(*m, Contains("outputs.spectral_bin_nm"));
-    CHECK_FALSE(memoryRefusal("s", 1920, 1080, 470, e, 0, {5000000000ull, "x"}).has_value());
+    CHECK_FALSE(memoryRefusal("s", 1920, 1080, 470, e, 0, {9000000000ull, "x"}).has_value());
 
     // What the process already holds (the loaded scene, its BVH) is part of the estimate and no
-    // longer in MemAvailable. With 10 million triangles (4 GB) the estimate is 8.17 GB:
+    // longer in MemAvailable. With 10 million triangles (4 GB) the estimate is 12.09 GB:
     const RenderMemoryEstimate big = estimateRenderMemory(1920, 1080, 470, 10000000, 0);
-    REQUIRE(big.total() == 4006195200ull + 4000000000ull + 167772160ull);
-    const AvailableMemory four_and_a_half_GB{4500000000ull, "MemAvailable in /proc/meminfo"};
-    CHECK(memoryRefusal("s", 1920, 1080, 470, big, 0, four_and_a_half_GB).has_value());
-    // 3.8 GB of it resident: 4.37 GB still to come fits in 4.5 GB.
+    REQUIRE(big.total() == 7921152000ull + 4000000000ull + 167772160ull);
+    const AvailableMemory eight_and_a_half_GB{8500000000ull, "MemAvailable in /proc/meminfo"};
+    CHECK(memoryRefusal("s", 1920, 1080, 470, big, 0, eight_and_a_half_GB).has_value());
+    // 3.8 GB of it resident: 8.29 GB still to come fits in 8.5 GB.
     CHECK_FALSE(
-        memoryRefusal("s", 1920, 1080, 470, big, 3800000000ull, four_and_a_half_GB).has_value());
-    // The pixels are never resident yet: whatever the process holds, 4.01 GB of them do not fit
+        memoryRefusal("s", 1920, 1080, 470, big, 3800000000ull, eight_and_a_half_GB).has_value());
+    // The pixels are never resident yet: whatever the process holds, 7.92 GB of them do not fit
     // in 3 GB.
     CHECK(memoryRefusal("s", 1920, 1080, 470, big, 9000000000ull, three_GB).has_value());
 }
@@ -101,7 +101,7 @@ TEST_CASE("render refuses a camera too large for the machine: exit 2, nothing wr
     CHECK(lineCount(r.err) == 1);
     CHECK_THAT(r.err, Contains("tiny.json"));
     CHECK_THAT(r.err, Contains("8.3 TB"));
-    CHECK_THAT(r.err, Contains("65536x65536 pixels x (470 bins + 13) floats"));
+    CHECK_THAT(r.err, Contains("65536x65536 pixels x (2 x 470 bins + 15) floats"));
     CHECK_THAT(r.err, Contains("is available"));
     CHECK_THAT(r.err, Contains("outputs.spectral_bin_nm"));
     CHECK(r.out.empty());

@@ -1,0 +1,175 @@
+#include "app/checkpoint.h"
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "picture_io/atomic_file.h"
+#include "spectral/error.h"
+
+namespace candela {
+namespace {
+
+constexpr const char* kMagic = "candela-checkpoint";
+constexpr int kFormatVersion = 1;
+
+// 64-bit FNV-1a over 8-byte words (then the tail bytes): fast enough for gigabyte sums, and any
+// changed, missing or extra byte changes it. Streaming: the same bytes in any number of add()
+// calls give the same value.
+class Hash64 {
+  public:
+    void add(const char* data, size_t n) {
+        size_t i = 0;
+        while (pending_size_ > 0 && pending_size_ < 8 && i < n) pending_[pending_size_++] = data[i++];
+        if (pending_size_ == 8) word(pending_), pending_size_ = 0;
+        for (; i + 8 <= n; i += 8) word(data + i);
+        for (; i < n; ++i) pending_[pending_size_++] = data[i];
+    }
+    uint64_t value() const {
+        uint64_t h = h_;
+        for (size_t i = 0; i < pending_size_; ++i)
+            h = (h ^ static_cast<unsigned char>(pending_[i])) * 0x100000001b3ull;
+        return h;
+    }
+
+  private:
+    void word(const char* p) {
+        uint64_t w;
+        std::memcpy(&w, p, 8);
+        h_ = (h_ ^ w) * 0x100000001b3ull;
+        h_ ^= h_ >> 29;
+    }
+    uint64_t h_ = 0xcbf29ce484222325ull;
+    char pending_[8];
+    size_t pending_size_ = 0;
+};
+
+std::string hex(uint64_t v) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
+std::string headerText(const Checkpoint& c) {
+    std::ostringstream h;
+    h << kMagic << " " << kFormatVersion << "\n";
+    for (const auto& [k, v] : c.identity) h << k << " " << v << "\n";
+    h << "pass " << c.pass << "\n";
+    h << "passes " << c.passes << "\n";
+    h << "camera_bytes " << c.camera_sums.size() << "\n";
+    h << "sensor_bytes " << c.sensor_sums.size() << "\n";
+    h << "end\n";
+    return h.str();
+}
+
+}  // namespace
+
+std::string fileHash(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw IoError(path + ": cannot read");
+    const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    Hash64 h;
+    h.add(bytes.data(), bytes.size());
+    return hex(h.value());
+}
+
+void writeCheckpoint(const std::string& path, const Checkpoint& c) {
+    AtomicFile out(path);
+    {
+        std::ofstream f(out.tempPath(), std::ios::binary);
+        const std::string header = headerText(c);
+        Hash64 h;
+        h.add(header.data(), header.size());
+        h.add(c.camera_sums.data(), c.camera_sums.size());
+        h.add(c.sensor_sums.data(), c.sensor_sums.size());
+        const uint64_t digest = h.value();
+        f.write(header.data(), static_cast<std::streamsize>(header.size()));
+        f.write(c.camera_sums.data(), static_cast<std::streamsize>(c.camera_sums.size()));
+        f.write(c.sensor_sums.data(), static_cast<std::streamsize>(c.sensor_sums.size()));
+        f.write(reinterpret_cast<const char*>(&digest), sizeof digest);
+        f.flush();
+        if (!f) throw IoError(path + ": cannot write the checkpoint");
+    }
+    out.commit();
+}
+
+Checkpoint readCheckpoint(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    if (!f) throw InputError(path + ": cannot read the checkpoint");
+    const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    auto refuse = [&](const std::string& why) { throw InputError(path + ": " + why); };
+    const size_t end = bytes.find("\nend\n");
+    if (bytes.compare(0, std::strlen(kMagic), kMagic) != 0 || end == std::string::npos)
+        refuse("not a Candela checkpoint");
+    std::istringstream header(bytes.substr(0, end + 1));
+    std::string magic;
+    int version = 0;
+    header >> magic >> version;
+    if (version != kFormatVersion)
+        refuse("a checkpoint of format version " + std::to_string(version) + " (written by "
+               "another version of Candela); this one reads version " +
+               std::to_string(kFormatVersion));
+    Checkpoint c;
+    size_t camera_bytes = 0, sensor_bytes = 0;
+    std::string line;
+    std::getline(header, line);
+    while (std::getline(header, line)) {
+        const size_t space = line.find(' ');
+        if (space == std::string::npos) refuse("damaged header line '" + line + "'");
+        const std::string key = line.substr(0, space), value = line.substr(space + 1);
+        try {
+            if (key == "pass")
+                c.pass = std::stoi(value);
+            else if (key == "passes")
+                c.passes = std::stoi(value);
+            else if (key == "camera_bytes")
+                camera_bytes = std::stoull(value);
+            else if (key == "sensor_bytes")
+                sensor_bytes = std::stoull(value);
+            else
+                c.identity[key] = value;
+        } catch (const std::exception&) {
+            refuse("damaged header line '" + line + "'");
+        }
+    }
+    const size_t body = end + 5;
+    if (bytes.size() != body + camera_bytes + sensor_bytes + sizeof(uint64_t))
+        refuse("truncated or damaged: " + std::to_string(bytes.size()) + " bytes where the "
+               "header promises " +
+               std::to_string(body + camera_bytes + sensor_bytes + sizeof(uint64_t)));
+    Hash64 h;
+    h.add(bytes.data(), body + camera_bytes + sensor_bytes);
+    uint64_t digest;
+    std::memcpy(&digest, bytes.data() + body + camera_bytes + sensor_bytes, sizeof digest);
+    if (digest != h.value()) refuse("damaged: its contents do not match their hash");
+    if (c.passes < 1 || c.pass < 0 || c.pass > c.passes) refuse("damaged: pass out of range");
+    c.camera_sums.assign(bytes.begin() + body, bytes.begin() + body + camera_bytes);
+    c.sensor_sums.assign(bytes.begin() + body + camera_bytes,
+                         bytes.begin() + body + camera_bytes + sensor_bytes);
+    return c;
+}
+
+void checkSameRun(const std::string& path, const Checkpoint& c,
+                  const std::map<std::string, std::string>& run) {
+    for (const auto& [key, value] : run) {
+        const auto it = c.identity.find(key);
+        const std::string theirs = it == c.identity.end() ? "(none)" : it->second;
+        if (theirs == value) continue;
+        if (key == "scene_hash")
+            throw InputError(path + ": the checkpoint is of another scene (or the scene file "
+                                    "changed since): scene hash " +
+                             theirs + " in the checkpoint, " + value + " now");
+        if (key == "candela_version")
+            throw InputError(path + ": the checkpoint was written by Candela " + theirs +
+                             ", this is " + value);
+        throw InputError(path + ": the checkpoint is of other options: " + key + " " + theirs +
+                         " in the checkpoint, " + value + " in this run");
+    }
+    for (const auto& [key, value] : c.identity)
+        if (!run.count(key))
+            throw InputError(path + ": the checkpoint is of other options: it has " + key + " " +
+                             value + ", this run has none");
+}
+
+}  // namespace candela

@@ -1,0 +1,35 @@
+#include "app/signals.h"
+
+#include <signal.h>
+
+#include <csignal>
+
+namespace candela {
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void onStopSignal(int signal) {
+    if (g_signal != 0) {
+        // The second one: the default action, now.
+        std::signal(signal, SIG_DFL);
+        std::raise(signal);
+        return;
+    }
+    g_signal = signal;
+}
+
+}  // namespace
+
+void catchStopSignals() {
+    struct sigaction action {};
+    action.sa_handler = onStopSignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+}
+
+int pendingStopSignal() { return g_signal; }
+
+}  // namespace candela

@@ -1,0 +1,117 @@
+#include "transport/camera_accumulator.h"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <utility>
+
+namespace candela {
+namespace {
+
+// The per-bin means of film.h from a pixel's sums, written over bin_sum: a bin without samples
+// takes the value of the straight line between the nearest bins on either side that have one
+// (the nearest one's value beyond the last).
+void binMeansInPlace(float* bin_sum, const float* bin_weight, int bins) {
+    int previous = -1;         // last bin with a sample
+    double previous_mean = 0;  // its mean
+    for (int b = 0; b <= bins; ++b) {
+        if (b < bins && !(bin_weight[b] > 0)) continue;
+        const double here = b < bins ? static_cast<double>(bin_sum[b]) / bin_weight[b] : 0;
+        const double before = previous >= 0 ? previous_mean : here;
+        // Fill the gap (previous, b) between two sampled bins, or up to the ends.
+        for (int g = previous + 1; g < b; ++g) {
+            double v;
+            if (previous < 0)
+                v = here;
+            else if (b == bins)
+                v = before;
+            else
+                v = before + (here - before) * (g - previous) / static_cast<double>(b - previous);
+            bin_sum[g] = static_cast<float>(v);
+        }
+        if (b < bins) bin_sum[b] = static_cast<float>(here);
+        previous = b;
+        previous_mean = here;
+    }
+    if (previous < 0)
+        for (int b = 0; b < bins; ++b) bin_sum[b] = 0;  // no sample at all (all lanes zero-pdf)
+}
+
+template <typename T>
+void copyOut(char*& out, const T* from, size_t n) {
+    std::memcpy(out, from, n * sizeof(T));
+    out += n * sizeof(T);
+}
+template <typename T>
+void copyIn(const char*& in, T* to, size_t n) {
+    std::memcpy(to, in, n * sizeof(T));
+    in += n * sizeof(T);
+}
+
+}  // namespace
+
+CameraAccumulator::CameraAccumulator(int width, int height, const SpectralBinning& binning)
+    : width_(width),
+      height_(height),
+      binning_(binning),
+      bins_(binning.count()),
+      totals_(static_cast<size_t>(width) * height * Film::kTotals, 0.0),
+      bin_sum_(static_cast<size_t>(width) * height * bins_, 0.0f),
+      bin_weight_(static_cast<size_t>(width) * height * bins_, 0.0f) {
+    for (int y = 0; y < height; y += kTileSize)
+        for (int x = 0; x < width; x += kTileSize)
+            tiles_.push_back({x, y, std::min(width, x + kTileSize), std::min(height, y + kTileSize)});
+}
+
+size_t CameraAccumulator::packedBytes(const std::vector<int>& tile_ids) const {
+    size_t pixels = 0;
+    for (int t : tile_ids)
+        pixels += static_cast<size_t>(tiles_.at(t).x1 - tiles_[t].x0) * (tiles_[t].y1 - tiles_[t].y0);
+    return pixels * (Film::kTotals * sizeof(double) + 2 * bins_ * sizeof(float));
+}
+
+std::vector<char> CameraAccumulator::pack(const std::vector<int>& tile_ids) const {
+    std::vector<char> bytes(packedBytes(tile_ids));
+    char* out = bytes.data();
+    for (int t : tile_ids) {
+        const ImageTile& tile = tiles_[t];
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            const size_t n = tile.x1 - tile.x0, i = index(tile.x0, y);
+            copyOut(out, &totals_[i * Film::kTotals], n * Film::kTotals);
+            copyOut(out, &bin_sum_[i * bins_], n * bins_);
+            copyOut(out, &bin_weight_[i * bins_], n * bins_);
+        }
+    }
+    return bytes;
+}
+
+void CameraAccumulator::unpack(const std::vector<int>& tile_ids, const std::vector<char>& bytes) {
+    if (bytes.size() != packedBytes(tile_ids))
+        throw std::runtime_error("camera sums of " + std::to_string(bytes.size()) +
+                                 " bytes where the tiles need " +
+                                 std::to_string(packedBytes(tile_ids)));
+    const char* in = bytes.data();
+    for (int t : tile_ids) {
+        const ImageTile& tile = tiles_[t];
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            const size_t n = tile.x1 - tile.x0, i = index(tile.x0, y);
+            copyIn(in, &totals_[i * Film::kTotals], n * Film::kTotals);
+            copyIn(in, &bin_sum_[i * bins_], n * bins_);
+            copyIn(in, &bin_weight_[i * bins_], n * bins_);
+        }
+    }
+}
+
+Film CameraAccumulator::finish(int spp) && {
+    const size_t pixels = static_cast<size_t>(width_) * height_;
+    std::vector<float> totals(pixels * Film::kTotals);
+    for (size_t i = 0; i < totals.size(); ++i)
+        totals[i] = spp > 0 ? static_cast<float>(totals_[i] / spp) : 0.0f;
+    std::vector<double>().swap(totals_);
+    for (size_t p = 0; p < pixels; ++p)
+        binMeansInPlace(&bin_sum_[p * bins_], &bin_weight_[p * bins_], bins_);
+    std::vector<float>().swap(bin_weight_);
+    return Film(width_, height_, binning_, std::move(totals), std::move(bin_sum_));
+}
+
+}  // namespace candela
