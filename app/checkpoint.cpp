@@ -1,5 +1,6 @@
 #include "app/checkpoint.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -152,7 +153,15 @@ Checkpoint readCheckpoint(const std::string& path) {
 
 void checkSameRun(const std::string& path, const Checkpoint& c,
                   const std::map<std::string, std::string>& run) {
-    for (const auto& [key, value] : run) {
+    // The most telling difference first: version, scene, what is rendered, then the options.
+    std::vector<std::string> order = {"candela_version", "scene_hash", "spp", "seed", "camera",
+                                      "sensors"};
+    for (const auto& entry : run)
+        if (std::find(order.begin(), order.end(), entry.first) == order.end())
+            order.push_back(entry.first);
+    for (const std::string& key : order) {
+        if (!run.count(key)) continue;
+        const std::string& value = run.at(key);
         const auto it = c.identity.find(key);
         const std::string theirs = it == c.identity.end() ? "(none)" : it->second;
         if (theirs == value) continue;

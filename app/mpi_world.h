@@ -29,6 +29,8 @@ class MpiWorld {
 
     // The bitwise OR of every rank's flags, on every rank (MPI_Allreduce).
     static uint32_t orFlags(uint32_t flags);
+    // Every rank's values summed element by element, on every rank (MPI_Allreduce).
+    static std::vector<double> sumOverRanks(std::vector<double> values);
     // The root receives every rank's bytes in rank order (its own included, moved in); the
     // other ranks send theirs and get an empty list. Any size (sent in pieces of <= 1 GiB).
     static std::vector<std::vector<char>> gatherToRoot(std::vector<char> mine);

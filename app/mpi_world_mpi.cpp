@@ -70,6 +70,16 @@ uint32_t MpiWorld::orFlags(uint32_t flags) {
     return all;
 }
 
+std::vector<double> MpiWorld::sumOverRanks(std::vector<double> values) {
+    if (!g_started || values.empty()) return values;
+    CommTimer timer;
+    std::vector<double> sums(values.size());
+    check(MPI_Allreduce(values.data(), sums.data(), static_cast<int>(values.size()), MPI_DOUBLE,
+                        MPI_SUM, MPI_COMM_WORLD),
+          "MPI_Allreduce");
+    return sums;
+}
+
 std::vector<std::vector<char>> MpiWorld::gatherToRoot(std::vector<char> mine) {
     std::vector<std::vector<char>> all;
     if (!g_started) {

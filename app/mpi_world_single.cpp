@@ -18,6 +18,7 @@ int MpiWorld::rank() { return 0; }
 int MpiWorld::size() { return 1; }
 bool MpiWorld::inCollectivePhase() { return false; }
 uint32_t MpiWorld::orFlags(uint32_t flags) { return flags; }
+std::vector<double> MpiWorld::sumOverRanks(std::vector<double> values) { return values; }
 std::vector<std::vector<char>> MpiWorld::gatherToRoot(std::vector<char> mine) {
     std::vector<std::vector<char>> all;
     all.push_back(std::move(mine));

@@ -257,6 +257,13 @@ ProgressiveResult runProgressive(const LoadedScene& s, const RunOverrides& run,
     // A signal during the last pass still ends the run with the signal's exit code.
     if (pass == plan.passes && pendingStopSignal()) result.stop_signal = pendingStopSignal();
     gather();
+    if (ranks > 1) {
+        // The whole job's rays and samples; the wall time of the slowest rank.
+        const auto sums = MpiWorld::sumOverRanks(
+            {static_cast<double>(result.stats.rays), static_cast<double>(result.stats.samples)});
+        result.stats.rays = static_cast<uint64_t>(sums[0]);
+        result.stats.samples = static_cast<uint64_t>(sums[1]);
+    }
     result.pass = pass;
     result.camera_spp = plan.samplesAfter(spp, pass);
     result.communication_s = MpiWorld::communicationSeconds();

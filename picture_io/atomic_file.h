@@ -11,6 +11,12 @@
 
 namespace candela {
 
+// Removes the temporaries ".<name>.<pid>.<n>.tmp" that processes no longer alive left in
+// `folder` (a SIGKILL during a write leaves its temporary behind; the next run into the folder
+// clears it). Scans each folder once per process; returns how many it removed. AtomicFile calls
+// it for its folder.
+int removeStaleTemporaries(const std::filesystem::path& folder);
+
 class AtomicFile {
   public:
     // Throws IoError if the target's folder does not exist.
