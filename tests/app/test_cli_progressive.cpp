@@ -186,7 +186,7 @@ TEST_CASE("SIGKILL at random moments leaves every output whole or absent", "[app
     for (const std::string& f : listing(dir.work)) CHECK(f.find(".tmp") == std::string::npos);
 }
 
-TEST_CASE("--time-limit 2 ends a long render near the limit with the spp reached in the header",
+TEST_CASE("a time limit of 2 s ends a long render near the limit with the spp reached in the header",
           "[app][progressive]") {
     TempDir dir;
     writeScene(dir, "s.json", 32, 1000000);

@@ -88,7 +88,7 @@ TEST_CASE("render refuses a camera too large for the machine: exit 2, nothing wr
     TempDir dir;
     std::ifstream in(fixture("tiny.json"));
     nlohmann::json scene = nlohmann::json::parse(in);
-    // 65536 x 65536 (the largest the loader takes) at 1 nm: 4.3e9 pixels x 483 floats = 8.3 TB.
+    // 65536 x 65536 (the largest the loader takes) at 1 nm: 4.3e9 pixels x 955 floats = 16.4 TB.
     scene["camera"]["width"] = 65536;
     scene["camera"]["height"] = 65536;
     scene["outputs"]["spectral_bin_nm"] = 1;
@@ -100,7 +100,7 @@ TEST_CASE("render refuses a camera too large for the machine: exit 2, nothing wr
     CHECK(r.exit_code == 2);
     CHECK(lineCount(r.err) == 1);
     CHECK_THAT(r.err, Contains("tiny.json"));
-    CHECK_THAT(r.err, Contains("8.3 TB"));
+    CHECK_THAT(r.err, Contains("16.4 TB"));
     CHECK_THAT(r.err, Contains("65536x65536 pixels x (2 x 470 bins + 15) floats"));
     CHECK_THAT(r.err, Contains("is available"));
     CHECK_THAT(r.err, Contains("outputs.spectral_bin_nm"));
