@@ -159,7 +159,7 @@ int runRender(const RenderCommand& cmd) {
                   static_cast<unsigned long long>(stats.samples));
     if (!stopped.empty())
         std::cout << "stopped early (" << stopped << ") after pass " << run.pass << " of "
-                  << run.passes << "\n";
+                  << run.passes << ", " << run.stopped_at_s << " s after the start\n";
     if (MpiWorld::size() > 1)
         std::cout << "ranks " << MpiWorld::size() << ", rank 0 communicated "
                   << run.communication_s << " s\n";

@@ -264,6 +264,7 @@ ProgressiveResult runProgressive(const LoadedScene& s, const RunOverrides& run,
         result.stats.rays = static_cast<uint64_t>(sums[0]);
         result.stats.samples = static_cast<uint64_t>(sums[1]);
     }
+    result.stopped_at_s = secondsSince(g_process_start);
     result.pass = pass;
     result.camera_spp = plan.samplesAfter(spp, pass);
     result.communication_s = MpiWorld::communicationSeconds();

@@ -37,6 +37,7 @@ struct ProgressiveResult {
     int pass = 0, passes = 0;
     int stop_signal = 0;    // SIGINT or SIGTERM if one ended the run early
     bool time_limited = false;
+    double stopped_at_s = 0;  // seconds since the process started, when the run stopped
     RenderStats stats;      // this rank's work (rays, samples, seconds of passes)
     double communication_s = 0;
 };

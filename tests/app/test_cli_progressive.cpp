@@ -154,7 +154,7 @@ TEST_CASE("measure stopped by SIGTERM and resumed prints the uninterrupted docum
 TEST_CASE("SIGKILL at random moments leaves every output whole or absent", "[app][progressive]") {
     TempDir dir;
     // 1 nm bins: the EXR (470 channels) takes a while to write, so kills land in writes too.
-    writeScene(dir, "s.json", 64, 4, 1);
+    writeScene(dir, "s.json", 64, 32, 1);  // 4 passes: checkpoints between them
     std::mt19937 rng(12345);
     const Run timing = cli("render s.json --quiet --checkpoint ck.bin --checkpoint-every 0.001", dir);
     REQUIRE(timing.exit_code == 0);
@@ -195,7 +195,15 @@ TEST_CASE("a time limit of 2 s ends a long render near the limit with the spp re
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     REQUIRE(r.exit_code == 0);
-    CHECK(seconds < 2 + 4);  // the limit, then writing the outputs
+    // Candela stops before the pass that would not fit: its own clock (from the process start)
+    // says when. A pass here is 8 spp of 32x32 pixels, milliseconds.
+    const std::string line = r.out.substr(r.out.find("stopped early"));
+    const double stopped_at = std::stod(line.substr(line.find(", ") + 2));
+    CHECK(stopped_at <= 2.0);
+    CHECK(stopped_at > 1.0);
+    // The wall time adds start-up and writing; on a loaded machine these take seconds, so this
+    // only guards against a run that ignores the limit (the whole render takes minutes).
+    CHECK(seconds < 2 + 20);
     const int spp = std::stoi(exrAttribute(dir.work / "t.exr", "spp"));
     CHECK(spp > 0);
     CHECK(spp < 1000000);
