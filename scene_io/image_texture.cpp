@@ -4,6 +4,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <thread>
 #include <unordered_map>
@@ -178,7 +181,28 @@ SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& p
 
 SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding encoding,
                                     const std::array<double, 3>& factor) {
-    return textureFromImage(readImageFile(path), path, encoding, factor);
+    // Textures shared by many materials (an atlas in a glTF, one tile image in several scene
+    // materials) are read and fitted once while any of them is alive: a cache of weak references
+    // keyed by file (with its size and modification time), encoding and factor.
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    const auto time = std::filesystem::last_write_time(path, ec);
+    if (ec) return textureFromImage(readImageFile(path), path, encoding, factor);
+    std::ostringstream key;
+    key.precision(17);
+    key << std::filesystem::absolute(path).lexically_normal().string() << '|' << size << '|'
+        << time.time_since_epoch().count() << '|' << static_cast<int>(encoding) << '|' << factor[0]
+        << ',' << factor[1] << ',' << factor[2];
+    static std::mutex mutex;
+    static std::map<std::string, std::weak_ptr<const SpectrumTexture>> cache;
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (SpectrumTextureRef hit = cache[key.str()].lock()) return hit;
+    }
+    SpectrumTextureRef texture = textureFromImage(readImageFile(path), path, encoding, factor);
+    std::lock_guard<std::mutex> lock(mutex);
+    cache[key.str()] = texture;
+    return texture;
 }
 
 SpectrumTextureRef loadImageTexture(const std::string& name, const std::vector<unsigned char>& bytes,

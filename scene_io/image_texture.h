@@ -27,6 +27,8 @@ namespace candela {
 // Auto (for textures named by mesh files): sRGB for integer images, linear for float ones.
 enum class TextureEncoding { Srgb, Linear, Auto };
 
+// A texture already loaded with the same file (unchanged on disk), encoding and factor, and still
+// alive, is shared rather than read again.
 // InputError "<path>: ..." if the file cannot be read, or if a texel's linear RGB (after the
 // factor) lies outside [0, 1] (a reflectance is never clamped).
 SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding encoding,

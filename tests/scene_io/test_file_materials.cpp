@@ -189,3 +189,14 @@ TEST_CASE("a .glb's embedded base colour texture is read and multiplied by the f
     }
     for (const auto& w : s.warnings) CHECK(w.find("embedded") == std::string::npos);
 }
+
+TEST_CASE("a texture the MTL names but that is missing: InputError naming both files", "[io]") {
+    try {
+        loadMesh("missing_texture.obj");
+        FAIL("no error");
+    } catch (const InputError& e) {
+        CHECK_THAT(e.what(), Contains("file_materials.json:1") && Contains("shapes[0].file") &&
+                                 Contains("missing_texture.obj") && Contains("painted") &&
+                                 Contains("no_such_texture.png"));
+    }
+}

@@ -212,3 +212,11 @@ TEST_CASE("furnace: a white smooth-normal sphere mesh under a dome stays <= 1", 
     CHECK(e.mean <= 1.0 + 4 * e.stderr_);
     CHECK(e.mean > 0.9);  // nearly all the light comes back: the check means something
 }
+
+TEST_CASE("a texture loaded twice with the same encoding and factor is shared", "[io]") {
+    const std::string path = CANDELA_TEST_DATA_DIR "/scene_io/texels2x2.png";
+    const SpectrumTextureRef a = loadImageTexture(path, TextureEncoding::Srgb);
+    CHECK(loadImageTexture(path, TextureEncoding::Srgb) == a);
+    CHECK(loadImageTexture(path, TextureEncoding::Linear) != a);
+    CHECK(loadImageTexture(path, TextureEncoding::Srgb, {0.5, 1, 1}) != a);
+}

@@ -5,6 +5,7 @@
 // InputErrors naming the file.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "../geometry/test_util.h"
@@ -12,6 +13,7 @@
 
 using namespace candela;
 using candela::test::requireInputError;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -152,4 +154,12 @@ TEST_CASE("malformed or missing mesh files: InputError naming the file", "[io]")
     requireInputError([] { readMeshFile(data("truncated_binary.ply")); }, "truncated_binary.ply: ");
     requireInputError([] { readMeshFile(data("wrong_count.ply")); }, "wrong_count.ply: ");
     requireInputError([] { readMeshFile(data("not_an_image.png")); }, "not_an_image.png: ");
+}
+
+TEST_CASE("a .gltf whose .bin is missing: InputError naming the file", "[io]") {
+    const fs::path dir = fs::temp_directory_path() / "candela-test-gltf-without-bin";
+    fs::create_directories(dir);
+    fs::copy_file(data("quad.gltf"), dir / "quad.gltf", fs::copy_options::overwrite_existing);
+    requireInputError([&] { readMeshFile((dir / "quad.gltf").string()); }, "quad.gltf: ");
+    fs::remove_all(dir);
 }
