@@ -40,13 +40,15 @@ std::string writeTexture(int size, bool noise) {
         for (int x = 0; x < size; ++x)
             for (int k = 0; k < 3; ++k) {
                 // Noise: nearly every texel its own colour. Bands: 16 colours.
-                const double v = noise ? uniform() : ((x / (size / 4)) * 4 + y / (size / 4)) / 16.0 + 0.01 * k;
+                const double v =
+                    noise ? uniform() : ((x / (size / 4)) * 4 + y / (size / 4)) / 16.0 + 0.01 * k;
                 img.rgb[(static_cast<size_t>(y) * size + x) * 3 + k] =
                     static_cast<std::uint8_t>(std::min(255.0, v * 255));
             }
-    const std::string path = (std::filesystem::temp_directory_path() /
-                              (std::string("candela-bench-texture-") + (noise ? "noise" : "bands") + ".png"))
-                                 .string();
+    const std::string path =
+        (std::filesystem::temp_directory_path() /
+         (std::string("candela-bench-texture-") + (noise ? "noise" : "bands") + ".png"))
+            .string();
     writePng(path, img, true);
     return path;
 }
@@ -62,7 +64,8 @@ int main(int argc, char** argv) {
     const int fits = 2000;
     auto t0 = Clock::now();
     double sink = 0;
-    for (int i = 0; i < fits; ++i) sink += fitSigmoidToRgb(uniform(), uniform(), uniform()).coefficients.c2;
+    for (int i = 0; i < fits; ++i)
+        sink += fitSigmoidToRgb(uniform(), uniform(), uniform()).coefficients.c2;
     const double fit_us = seconds(t0) / fits * 1e6;
     std::printf("sigmoid fit (random rgb):          %.1f us per colour\n", fit_us);
 
@@ -73,8 +76,8 @@ int main(int argc, char** argv) {
         const SpectrumTextureRef tex = loadImageTexture(path, TextureEncoding::Srgb);
         const double load_s = seconds(t0);
         const ImageTextureStats st = lastImageTextureStats();
-        std::printf("load %dx%d %-6s texture:          %.3f s, %zu distinct colours fitted\n", st.width,
-                    st.height, noise ? "noise" : "bands", load_s, st.distinct_colours);
+        std::printf("load %dx%d %-6s texture:          %.3f s, %zu distinct colours fitted\n",
+                    st.width, st.height, noise ? "noise" : "bands", load_s, st.distinct_colours);
         std::filesystem::remove(path);
 
         // 3. Lookups at random (u, v), 4 wavelengths each.
@@ -104,9 +107,10 @@ int main(int argc, char** argv) {
             sink += flat->evaluate(at, wl)[0];
         }
         const double flat_ns = seconds(t0) / lookups * 1e9;
-        std::printf("  lookup (bilinear, 4 lambdas):    %.1f ns at random (u, v), %.1f ns coherent; "
-                    "constant albedo %.1f ns (incl. rng)\n",
-                    tex_ns, coherent_ns, flat_ns);
+        std::printf(
+            "  lookup (bilinear, 4 lambdas):    %.1f ns at random (u, v), %.1f ns coherent; "
+            "constant albedo %.1f ns (incl. rng)\n",
+            tex_ns, coherent_ns, flat_ns);
     }
     std::printf("(checksum %g)\n", sink);
 }

@@ -38,9 +38,10 @@ ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
         // From memory: the reader chosen by the name's extension, told to read from the proxy.
         in = OIIO::ImageInput::create(path, false, &config, proxy);
         OIIO::ImageSpec spec;
-        if (in && !(in->supports("ioproxy") && in->set_ioproxy(proxy) && in->open(path, spec, config)))
-            throw InputError(path + ": not an image OpenImageIO can read from memory: " +
-                             in->geterror());
+        if (in &&
+            !(in->supports("ioproxy") && in->set_ioproxy(proxy) && in->open(path, spec, config)))
+            throw InputError(path +
+                             ": not an image OpenImageIO can read from memory: " + in->geterror());
     }
     if (!in) throw InputError(path + ": not an image OpenImageIO can read: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();

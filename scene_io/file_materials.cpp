@@ -72,8 +72,9 @@ class Mapper {
         if (!texture.empty()) {
             p.needs_uv = true;
             try {
-                return data.empty() ? loadImageTexture(texture, TextureEncoding::Auto, colour)
-                                    : loadImageTexture(texture, data, TextureEncoding::Auto, colour);
+                return data.empty()
+                           ? loadImageTexture(texture, TextureEncoding::Auto, colour)
+                           : loadImageTexture(texture, data, TextureEncoding::Auto, colour);
             } catch (const InputError& e) {
                 fail(std::string(key) + " texture: " + e.what());
             }
@@ -118,8 +119,8 @@ class Mapper {
         const Rgb ks = m_.specular.value_or(Rgb{0, 0, 0});
         const int illum = m_.illum.value_or(2);
         const double alpha = alphaFromPhong(m_.shininess.value_or(0));
-        const bool transparent = illum == 4 || illum == 6 || illum == 7 || illum == 9 ||
-                                 (m_.opacity && *m_.opacity < 1);
+        const bool transparent =
+            illum == 4 || illum == 6 || illum == 7 || illum == 9 || (m_.opacity && *m_.opacity < 1);
         if (transparent) {
             if (m_.opacity && *m_.opacity > 0 && *m_.opacity < 1)
                 warn_("MTL d (partial opacity) is taken as a clear dielectric");
@@ -127,18 +128,20 @@ class Mapper {
             return;
         }
         if (illum == 3 || illum == 5 || illum == 8) {
-            if (!m_.diffuse_texture.empty()) warn_("MTL map_Kd on a mirror (illum 3, 5, 8) is ignored");
+            if (!m_.diffuse_texture.empty())
+                warn_("MTL map_Kd on a mirror (illum 3, 5, 8) is ignored");
             conductorFromF0(ks, alpha, p);
             return;
         }
         if (illum >= 2 && !isBlack(ks)) {
             warn_("MTL Ks strength (a coated_diffuse's coating Fresnel sets the highlight)");
             p.material = std::make_unique<CoatedDiffuseMaterial>(
-                albedo(kd, m_.diffuse_texture, m_.diffuse_texture_data, "MTL Kd", p), constantTexture(iorOr15("MTL Ni"), lo_, hi_),
-                alpha, std::nullopt, lo_, hi_);
+                albedo(kd, m_.diffuse_texture, m_.diffuse_texture_data, "MTL Kd", p),
+                constantTexture(iorOr15("MTL Ni"), lo_, hi_), alpha, std::nullopt, lo_, hi_);
             return;
         }
-        p.material = std::make_unique<DiffuseMaterial>(albedo(kd, m_.diffuse_texture, m_.diffuse_texture_data, "MTL Kd", p));
+        p.material = std::make_unique<DiffuseMaterial>(
+            albedo(kd, m_.diffuse_texture, m_.diffuse_texture_data, "MTL Kd", p));
     }
 
     void gltf(ParsedMaterial& p) const {
@@ -151,15 +154,19 @@ class Mapper {
         const double transmission = m_.transmission.value_or(0.0);
         if (transmission > 0) {
             if (transmission < 1) warn_("glTF transmission between 0 and 1 is taken as 1");
-            if (base != Rgb{1, 1, 1}) warn_("glTF base colour on a transmissive material is ignored");
+            if (base != Rgb{1, 1, 1})
+                warn_("glTF base colour on a transmissive material is ignored");
             dielectric(iorOr15("glTF ior"), alpha, p);
             return;
         }
         if (metallic > 0 && metallic < 1)
-            warn_("glTF metallic between 0 and 1 is rounded (>= 0.5: conductor, else dielectric base)");
+            warn_(
+                "glTF metallic between 0 and 1 is rounded (>= 0.5: conductor, else dielectric "
+                "base)");
         if (metallic >= 0.5) {
             if (!m_.base_color_texture.empty())
-                warn_("glTF baseColorTexture on a metallic material is ignored (the factor is used)");
+                warn_(
+                    "glTF baseColorTexture on a metallic material is ignored (the factor is used)");
             conductorFromF0(base, alpha, p);
             return;
         }

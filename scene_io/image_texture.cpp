@@ -48,7 +48,8 @@ class ImageTexture final : public SpectrumTexture {
             t[i] = static_cast<float>((wl.lambda_nm(i) - kSigmoidCentre_nm) / kSigmoidHalfWidth_nm);
         for (int k = 0; k < 4; ++k)
             for (int i = 0; i < N; ++i)
-                arg[k * N + i] = std::clamp((c[k]->c0 * t[i] + c[k]->c1) * t[i] + c[k]->c2, -1e18f, 1e18f);
+                arg[k * N + i] =
+                    std::clamp((c[k]->c0 * t[i] + c[k]->c1) * t[i] + c[k]->c2, -1e18f, 1e18f);
         for (int j = 0; j < 4 * N; ++j)
             r[j] = 0.5f + arg[j] / (2.0f * std::sqrt(1.0f + arg[j] * arg[j]));
         SampledSpectrum out(0.0f);
@@ -131,15 +132,17 @@ SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& p
             double rgb[3];
             for (int k = 0; k < 3; ++k) {
                 const double code = px[k];
-                const double lin =
-                    encoding == TextureEncoding::Srgb ? transferToLinear(TransferFunction::Srgb, code) : code;
+                const double lin = encoding == TextureEncoding::Srgb
+                                       ? transferToLinear(TransferFunction::Srgb, code)
+                                       : code;
                 rgb[k] = lin * factor[k];
                 // 8-bit sRGB 255 decodes to 1 within rounding; keep such values, reject the rest.
                 if (rgb[k] > 1 && rgb[k] < 1 + 1e-6) rgb[k] = 1;
                 if (!(rgb[k] >= 0 && rgb[k] <= 1)) {
                     std::ostringstream s;
                     s << path << ": texel (" << x << ", " << y << ") from the top left has linear "
-                      << "RGB channel " << "RGB"[k] << " = " << rgb[k]
+                      << "RGB channel "
+                      << "RGB"[k] << " = " << rgb[k]
                       << ", outside [0, 1]; a reflectance texture must stay in [0, 1] (it is "
                          "not clamped)";
                     throw InputError(s.str());
@@ -153,8 +156,9 @@ SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& p
         }
     }
     std::vector<Coefficients> fitted(colours.size());
-    const unsigned workers = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(),
-                                                             static_cast<unsigned>(colours.size() / 64 + 1)));
+    const unsigned workers =
+        std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(),
+                                        static_cast<unsigned>(colours.size() / 64 + 1)));
     std::atomic<size_t> next{0};
     auto work = [&] {
         for (size_t i; (i = next.fetch_add(256)) < colours.size();) {
@@ -163,7 +167,8 @@ SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& p
                     fitSigmoidToRgb(colours[j].r, colours[j].g, colours[j].b, path).coefficients;
                 // Greys 0 and 1 have c2 = -+inf: stored as -+1e18 (see reflectance()).
                 const double c2 = std::clamp(c.c2, -1e18, 1e18);
-                fitted[j] = {static_cast<float>(c.c0), static_cast<float>(c.c1), static_cast<float>(c2)};
+                fitted[j] = {static_cast<float>(c.c0), static_cast<float>(c.c1),
+                             static_cast<float>(c2)};
             }
         }
     };
@@ -205,7 +210,8 @@ SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding enc
     return texture;
 }
 
-SpectrumTextureRef loadImageTexture(const std::string& name, const std::vector<unsigned char>& bytes,
+SpectrumTextureRef loadImageTexture(const std::string& name,
+                                    const std::vector<unsigned char>& bytes,
                                     TextureEncoding encoding, const std::array<double, 3>& factor) {
     return textureFromImage(readImageMemory(name, bytes), name, encoding, factor);
 }

@@ -36,7 +36,8 @@ SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding enc
 
 // The same from an encoded image in memory (a texture embedded in a .glb); `name` ends in the
 // format's extension.
-SpectrumTextureRef loadImageTexture(const std::string& name, const std::vector<unsigned char>& bytes,
+SpectrumTextureRef loadImageTexture(const std::string& name,
+                                    const std::vector<unsigned char>& bytes,
                                     TextureEncoding encoding,
                                     const std::array<double, 3>& rgb_factor = {1, 1, 1});
 

@@ -2,19 +2,19 @@
 // and GetErrorString(); it has no line numbers, so errors name the file and Assimp's message.
 #include "scene_io/mesh_file.h"
 
+#include <assimp/ObjMaterial.h>
 #include <assimp/material.h>
 #include <assimp/mesh.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
-#include <assimp/ObjMaterial.h>
 #include <cmath>
 #include <cstring>
-#include <nlohmann/json.hpp>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "spectral/error.h"
@@ -206,7 +206,8 @@ void gltfEmissiveStrength(const std::string& path, bool binary, std::vector<File
     const nlohmann::json& list = doc["materials"];
     for (size_t i = 0; i < list.size() && i < mats.size(); ++i) {
         const nlohmann::json* m = &list[i];
-        for (const char* k : {"extensions", "KHR_materials_emissive_strength", "emissiveStrength"}) {
+        for (const char* k :
+             {"extensions", "KHR_materials_emissive_strength", "emissiveStrength"}) {
             if (!m->is_object() || !m->contains(k)) {
                 m = nullptr;
                 break;
@@ -261,15 +262,19 @@ MeshFile readMeshFile(const std::string& path, const MeshTransform& transform) {
     if (ext == ".ply") checkAsciiPlyCounts(path);
     Assimp::Importer importer;
     // Keep the file's normals as they are (no generation), drop points and lines.
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                           aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                           aiProcess_PreTransformVertices | aiProcess_SortByPType |
+                           aiProcess_ValidateDataStructure;
     const aiScene* scene = importer.ReadFile(path, flags);
     if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
         std::string where;
         if (lowerExtension(path) == ".obj")
-            if (const int line = objLineOfBadFace(path)) where = " (line " + std::to_string(line) + ")";
-        throw InputError(path + ": cannot read mesh file" + where + ": " + importer.GetErrorString());
+            if (const int line = objLineOfBadFace(path))
+                where = " (line " + std::to_string(line) + ")";
+        throw InputError(path + ": cannot read mesh file" + where + ": " +
+                         importer.GetErrorString());
     }
 
     const bool gltf = ext == ".gltf" || ext == ".glb";

@@ -27,22 +27,22 @@ using Rgb = std::array<double, 3>;
 struct FileMaterial {
     std::string name;
     bool assimp_default = false;  // Assimp's stand-in for a file without materials (PLY, bare OBJ)
-    bool gltf = false;  // pbrMetallicRoughness semantics; otherwise MTL / Phong semantics
-    std::optional<Rgb> diffuse;            // MTL Kd
-    std::string diffuse_texture;           // MTL map_Kd
+    bool gltf = false;            // pbrMetallicRoughness semantics; otherwise MTL / Phong semantics
+    std::optional<Rgb> diffuse;   // MTL Kd
+    std::string diffuse_texture;  // MTL map_Kd
     std::vector<unsigned char> diffuse_texture_data;
-    std::optional<Rgb> specular;           // MTL Ks
-    std::optional<Rgb> emissive;           // MTL Ke, glTF emissiveFactor
-    std::optional<double> shininess;       // MTL Ns (Phong exponent)
-    std::optional<double> ior;             // MTL Ni, glTF KHR_materials_ior
-    std::optional<double> opacity;         // MTL d
-    std::optional<int> illum;              // MTL illum
-    std::optional<Rgb> base_color;         // glTF baseColorFactor (RGB; alpha ignored)
-    std::string base_color_texture;        // glTF baseColorTexture
+    std::optional<Rgb> specular;      // MTL Ks
+    std::optional<Rgb> emissive;      // MTL Ke, glTF emissiveFactor
+    std::optional<double> shininess;  // MTL Ns (Phong exponent)
+    std::optional<double> ior;        // MTL Ni, glTF KHR_materials_ior
+    std::optional<double> opacity;    // MTL d
+    std::optional<int> illum;         // MTL illum
+    std::optional<Rgb> base_color;    // glTF baseColorFactor (RGB; alpha ignored)
+    std::string base_color_texture;   // glTF baseColorTexture
     std::vector<unsigned char> base_color_texture_data;
-    std::optional<double> metallic;        // glTF metallicFactor
-    std::optional<double> roughness;       // glTF roughnessFactor
-    std::optional<double> transmission;    // KHR_materials_transmission
+    std::optional<double> metallic;           // glTF metallicFactor
+    std::optional<double> roughness;          // glTF roughnessFactor
+    std::optional<double> transmission;       // KHR_materials_transmission
     std::optional<double> emissive_strength;  // KHR_materials_emissive_strength
     // Properties present in the file that Candela has no place for (normal maps, bump maps,
     // emissive or metallic-roughness textures, sheen, clearcoat, ...), by kind.

@@ -200,9 +200,10 @@ class Loader {
                           "from outside, or a sphere with \"inside\": true); inside and "
                           "outside would be swapped: reverse the winding");
         if (needs_uv_.count(mname) && !shape->hasUv())
-            ctx_.fail(s.key("material"),
-                      "material \"" + mname + "\" has an image texture, which needs texture "
-                      "coordinates; this " + type + " has none (only meshes with UVs have them)");
+            ctx_.fail(s.key("material"), "material \"" + mname +
+                                             "\" has an image texture, which needs texture "
+                                             "coordinates; this " +
+                                             type + " has none (only meshes with UVs have them)");
         std::optional<Emission> emission;
         if (auto* e = ctx_.find(v, "emission"))
             emission = parseEmission(*e, s.key("emission"), *shape);
@@ -231,7 +232,8 @@ class Loader {
             return;
         }
         if (!in.from_file)
-            ctx_.fail(s.key("material"), "missing required key (an inline mesh has no materials of its own)");
+            ctx_.fail(s.key("material"),
+                      "missing required key (an inline mesh has no materials of its own)");
         if (ctx_.find(v, "emission"))
             ctx_.fail(s.key("emission"),
                       "\"emission\" needs \"material\"; without it the file's materials (and their "
@@ -253,9 +255,11 @@ class Loader {
             std::unique_ptr<Shape> shape = checkedMesh(std::move(part.mesh), in.what, where);
             const std::string label = "material '" + fm.name + "' of " + in.what;
             if (mapped.parsed.needs_uv && !shape->hasUv())
-                ctx_.fail(where, label + " has a texture, but its triangles have no texture coordinates");
+                ctx_.fail(where,
+                          label + " has a texture, but its triangles have no texture coordinates");
             if (mapped.parsed.needs_outward_normals && shape->closure() == Shape::Closure::Inward)
-                ctx_.fail(where, label + " refracts, and its closed mesh has its normals pointing inward");
+                ctx_.fail(where,
+                          label + " refracts, and its closed mesh has its normals pointing inward");
             const Material* material = out_.scene->addMaterial(std::move(mapped.parsed.material));
             out_.scene->addShape(std::move(shape), material, mapped.emission);
         }

@@ -4,14 +4,14 @@
 #include <optional>
 #include <sstream>
 
-#include "scene_io/image_texture.h"
-#include "scene_io/scene_spectra.h"
 #include "materials/coated_diffuse.h"
 #include "materials/conductor.h"
 #include "materials/dielectric.h"
 #include "materials/diffuse.h"
 #include "materials/named_materials.h"
 #include "materials/thin_dielectric.h"
+#include "scene_io/image_texture.h"
+#include "scene_io/scene_spectra.h"
 #include "spectral/error.h"
 
 namespace candela {

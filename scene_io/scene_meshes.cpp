@@ -12,8 +12,8 @@ using nlohmann::json;
 
 // A flat array of numbers whose length is a multiple of `group` (and exactly `expected` if
 // non-zero), every entry finite.
-std::vector<double> numbers(const SceneContext& ctx, const json& v, const JsonLoc& at,
-                            size_t group, size_t expected, const char* what) {
+std::vector<double> numbers(const SceneContext& ctx, const json& v, const JsonLoc& at, size_t group,
+                            size_t expected, const char* what) {
     if (!v.is_array()) ctx.fail(at, std::string("expected a flat array of numbers (") + what + ")");
     if (v.size() % group != 0)
         ctx.fail(at, std::to_string(v.size()) + " numbers is not a multiple of " +
@@ -34,14 +34,16 @@ TriangleMesh inlineMesh(const SceneContext& ctx, const json& v, const JsonLoc& a
     if (p.empty()) ctx.fail(pat, "no vertices");
     const size_t vertices = p.size() / 3;
     TriangleMesh mesh;
-    for (size_t i = 0; i < vertices; ++i) mesh.positions.push_back({p[3 * i], p[3 * i + 1], p[3 * i + 2]});
+    for (size_t i = 0; i < vertices; ++i)
+        mesh.positions.push_back({p[3 * i], p[3 * i + 1], p[3 * i + 2]});
 
     const JsonLoc iat = at.key("indices");
     const json& idx = ctx.require(v, at, "indices");
     if (!idx.is_array()) ctx.fail(iat, "expected a flat array of vertex indices, 3 per triangle");
     if (idx.empty()) ctx.fail(iat, "no triangles");
     if (idx.size() % 3 != 0)
-        ctx.fail(iat, std::to_string(idx.size()) + " indices is not a multiple of 3 (3 per triangle)");
+        ctx.fail(iat,
+                 std::to_string(idx.size()) + " indices is not a multiple of 3 (3 per triangle)");
     for (size_t i = 0; i < idx.size(); ++i) {
         const JsonLoc e = iat.index(i);
         if (!idx[i].is_number_integer() && !idx[i].is_number_unsigned())
@@ -64,8 +66,10 @@ TriangleMesh inlineMesh(const SceneContext& ctx, const json& v, const JsonLoc& a
         const std::vector<double> t = numbers(ctx, *n, nat, 3, 3 * vertices, "x, y, z");
         for (size_t i = 0; i < vertices; ++i)
             if (t[3 * i] == 0 && t[3 * i + 1] == 0 && t[3 * i + 2] == 0)
-                ctx.fail(nat.index(3 * i), "the normal of vertex " + std::to_string(i) + " is zero");
-        for (unsigned k : mesh.indices) mesh.corner_normals.push_back({t[3 * k], t[3 * k + 1], t[3 * k + 2]});
+                ctx.fail(nat.index(3 * i),
+                         "the normal of vertex " + std::to_string(i) + " is zero");
+        for (unsigned k : mesh.indices)
+            mesh.corner_normals.push_back({t[3 * k], t[3 * k + 1], t[3 * k + 2]});
     }
     return mesh;
 }
@@ -79,7 +83,8 @@ MeshTransform parseMeshTransform(const SceneContext& ctx, const json& v, const J
         const JsonLoc mat = at.key("matrix");
         const json& m = v["matrix"];
         if (!m.is_array() || m.size() != 16)
-            ctx.fail(mat, "expected 16 numbers (a 4x4 matrix, row-major, applied to column vectors)");
+            ctx.fail(mat,
+                     "expected 16 numbers (a 4x4 matrix, row-major, applied to column vectors)");
         std::array<double, 16> a;
         for (size_t i = 0; i < 16; ++i) a[i] = ctx.number(m[i], mat.index(i));
         try {
@@ -111,14 +116,16 @@ MeshTransform parseMeshTransform(const SceneContext& ctx, const json& v, const J
 
 MeshShapeInput readMeshShape(const SceneContext& ctx, const json& v, const JsonLoc& at,
                              bool merge) {
-    ctx.checkKeys(v, at, {"type", "material", "emission", "file", "transform", "positions",
-                          "indices", "uv", "normals"});
+    ctx.checkKeys(v, at,
+                  {"type", "material", "emission", "file", "transform", "positions", "indices",
+                   "uv", "normals"});
     MeshTransform t;
     if (auto* x = ctx.find(v, "transform")) t = parseMeshTransform(ctx, *x, at.key("transform"));
     const bool has_file = ctx.find(v, "file") != nullptr;
     const bool has_inline = ctx.find(v, "positions") || ctx.find(v, "indices");
     if (has_file && has_inline)
-        ctx.fail(at.key("file"), "give either \"file\" or inline \"positions\" and \"indices\", not both");
+        ctx.fail(at.key("file"),
+                 "give either \"file\" or inline \"positions\" and \"indices\", not both");
     if (!has_file && !has_inline)
         ctx.fail(at, "a mesh needs \"file\" or inline \"positions\" and \"indices\"");
     MeshShapeInput out;
@@ -131,7 +138,8 @@ MeshShapeInput readMeshShape(const SceneContext& ctx, const json& v, const JsonL
     }
     for (const char* k : {"uv", "normals"})
         if (ctx.find(v, k))
-            ctx.fail(at.key(k), std::string("\"") + k + "\" belongs to an inline mesh, not to \"file\"");
+            ctx.fail(at.key(k),
+                     std::string("\"") + k + "\" belongs to an inline mesh, not to \"file\"");
     out.from_file = true;
     out.what = ctx.resolvePath(ctx.string(v["file"], at.key("file")));
     try {

@@ -20,8 +20,8 @@
 namespace candela {
 
 struct MeshShapeInput {
-    std::string what;     // the resolved file path, or "inline mesh"
-    MeshFile file;        // parts and the file's materials (inline: one part, no materials)
+    std::string what;  // the resolved file path, or "inline mesh"
+    MeshFile file;     // parts and the file's materials (inline: one part, no materials)
     bool from_file = false;
 };
 

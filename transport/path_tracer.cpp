@@ -108,7 +108,6 @@ PathTracer::Vertex PathTracer::makeVertex(const SurfaceHit& hit, const Material*
     return v;
 }
 
-
 bool PathTracer::unoccluded(Ray shadow, const Vec3& wi, const SampledWavelengths* wl,
                             SampledSpectrum* t, std::vector<PaneCrossing>* panes) const {
     ++t_rays_traced;

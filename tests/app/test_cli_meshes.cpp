@@ -19,18 +19,21 @@ fs::path meshFixture(const std::string& name) {
 }
 
 // A tiny scene whose shapes are `shapes`, with the scene_io fixtures copied beside it.
-void writeMeshScene(const TempDir& dir, const json& shapes, const json& materials = json::object()) {
+void writeMeshScene(const TempDir& dir, const json& shapes,
+                    const json& materials = json::object()) {
     json scene = {{"format", "candela/1"},
                   {"render", {{"spp", 2}, {"max_depth", 3}}},
                   {"camera",
-                   {{"from", {0.5, 0.5, 3}}, {"to", {0.5, 0.5, 0}}, {"fov_deg", 50}, {"width", 8},
+                   {{"from", {0.5, 0.5, 3}},
+                    {"to", {0.5, 0.5, 0}},
+                    {"fov_deg", 50},
+                    {"width", 8},
                     {"height", 8}}},
                   {"materials", materials},
                   {"shapes", shapes},
-                  {"lights",
-                   json::array({{{"type", "dome"},
-                                 {"spectrum", "D65"},
-                                 {"radiance", {{"value", 100}, {"unit", "cd/m2"}}}}})},
+                  {"lights", json::array({{{"type", "dome"},
+                                           {"spectrum", "D65"},
+                                           {"radiance", {{"value", 100}, {"unit", "cd/m2"}}}}})},
                   {"outputs", {{"exr", "out.exr"}, {"png", "out.png"}}}};
     scene["materials"]["grey"] = {{"type", "diffuse"}, {"albedo", 0.5}};
     std::ofstream(dir.work / "scene.json") << scene.dump(1) << "\n";
@@ -60,10 +63,10 @@ json mesh(const json& keys) {
 
 TEST_CASE("render: glTF, PLY and a textured OBJ + MTL with its own materials", "[io]") {
     TempDir dir;
-    writeMeshScene(dir, json::array({mesh({{"file", "quad.gltf"}}),
-                                     mesh({{"file", "square_binary.ply"}, {"material", "grey"}}),
-                                     mesh({{"file", "materials.obj"},
-                                           {"transform", {{"scale", 0.2}}}})}));
+    writeMeshScene(
+        dir, json::array({mesh({{"file", "quad.gltf"}}),
+                          mesh({{"file", "square_binary.ply"}, {"material", "grey"}}),
+                          mesh({{"file", "materials.obj"}, {"transform", {{"scale", 0.2}}}})}));
     const Run r = cli("render scene.json --quiet", dir);
     INFO("stderr: " << r.err);
     CHECK(r.exit_code == 0);
@@ -80,28 +83,30 @@ TEST_CASE("render bad mesh input: exit 2, file, key and line, nothing written", 
     }
     SECTION("truncated binary PLY") {
         TempDir dir;
-        writeMeshScene(dir, json::array({mesh({{"file", "truncated_binary.ply"}, {"material", "grey"}})}));
+        writeMeshScene(
+            dir, json::array({mesh({{"file", "truncated_binary.ply"}, {"material", "grey"}})}));
         expectBad(dir, {"scene.json:", "shapes[0].file", "truncated_binary.ply"});
     }
     SECTION("PLY with a wrong element count") {
         TempDir dir;
-        writeMeshScene(dir, json::array({mesh({{"file", "wrong_count.ply"}, {"material", "grey"}})}));
+        writeMeshScene(dir,
+                       json::array({mesh({{"file", "wrong_count.ply"}, {"material", "grey"}})}));
         expectBad(dir, {"scene.json:", "shapes[0].file", "wrong_count.ply", "data lines"});
     }
     SECTION("unreadable texture") {
         TempDir dir;
-        writeMeshScene(
-            dir, json::array({mesh({{"file", "quad.gltf"}, {"material", "tex"}})}),
-            {{"tex",
-              {{"type", "diffuse"}, {"albedo", {{"texture", "not_an_image.png"}, {"encoding", "sRGB"}}}}}});
+        writeMeshScene(dir, json::array({mesh({{"file", "quad.gltf"}, {"material", "tex"}})}),
+                       {{"tex",
+                         {{"type", "diffuse"},
+                          {"albedo", {{"texture", "not_an_image.png"}, {"encoding", "sRGB"}}}}}});
         expectBad(dir, {"scene.json:", "materials.tex.albedo.texture", "not_an_image.png"});
     }
     SECTION("texture on a mesh without UVs") {
         TempDir dir;
-        writeMeshScene(
-            dir, json::array({mesh({{"file", "no_uv_quad.obj"}, {"material", "tex"}})}),
-            {{"tex",
-              {{"type", "diffuse"}, {"albedo", {{"texture", "texels2x2.png"}, {"encoding", "sRGB"}}}}}});
+        writeMeshScene(dir, json::array({mesh({{"file", "no_uv_quad.obj"}, {"material", "tex"}})}),
+                       {{"tex",
+                         {{"type", "diffuse"},
+                          {"albedo", {{"texture", "texels2x2.png"}, {"encoding", "sRGB"}}}}}});
         expectBad(dir, {"scene.json:", "shapes[0].material", "texture coordinates"});
     }
     SECTION("inline mesh with an index out of range") {

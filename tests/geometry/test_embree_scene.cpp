@@ -191,7 +191,8 @@ TEST_CASE("No self-intersection after offsetRayOrigin", "[statistical]") {
     SECTION("1 km ground mesh near the origin, points near the origin") {
         TriangleMesh m{{{-500, 0, -500}, {500, 0.01, -500}, {500, 0, 500}, {-500, -0.01, 500}},
                        {0, 2, 1, 0, 3, 2},
-                       {}, {}};
+                       {},
+                       {}};
         auto ground = makeMesh(m, "ground");
         CHECK(selfHits(*ground, {0.3, 1.7, 0.2}, 53, n, 1e30) == 0);
     }

@@ -44,8 +44,8 @@ double piF(const Material& m, double lambda_nm, double u = 0.5, double v = 0.5) 
 
 // The weight of the mirror sample at normal incidence: the Fresnel reflectance F(0).
 double normalIncidenceReflectance(const Material& m, double lambda_nm) {
-    const BsdfSample s = m.sample(ShadingPoint{}, {0, 0, 1}, SampledWavelengths::fixed(lambda_nm),
-                                  0.5, 0.5, 0.5);
+    const BsdfSample s =
+        m.sample(ShadingPoint{}, {0, 0, 1}, SampledWavelengths::fixed(lambda_nm), 0.5, 0.5, 0.5);
     REQUIRE(s.valid());
     CHECK(s.wi.z == Approx(1.0));
     return s.weight()[0];
@@ -95,7 +95,7 @@ TEST_CASE("OBJ + MTL materials map to Candela's", "[io]") {
     REQUIRE(textured);
     CHECK(s.scene->shape(1).shape->hasUv());
     CHECK(piF(*textured, 500, 0.75, 0.25) == Approx(0.2158605).epsilon(1e-4));
-    CHECK(materialOf<CoatedDiffuseMaterial>(s, 2));  // plastic: illum 2, Ks > 0
+    CHECK(materialOf<CoatedDiffuseMaterial>(s, 2));            // plastic: illum 2, Ks > 0
     const auto* glass = materialOf<DielectricMaterial>(s, 4);  // illum 7, Ni 1.5
     REQUIRE(glass);
     CHECK(glass->transmits());

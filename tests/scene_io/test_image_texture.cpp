@@ -44,7 +44,8 @@ std::string domeScene(const std::string& albedo, const std::string& mesh = "text
     return R"({"format": "candela/1",
   "materials": {"tex": {"type": "diffuse", "albedo": )" +
            albedo + R"(}},
-  "shapes": [{"type": "mesh", "file": ")" + mesh + R"(", "material": "tex"}],
+  "shapes": [{"type": "mesh", "file": ")" +
+           mesh + R"(", "material": "tex"}],
   "lights": [{"type": "dome", "spectrum": "E", "radiance": {"value": 1, "unit": "W/m2/sr/nm"}}]})";
 }
 
@@ -74,15 +75,16 @@ void requireLoadError(const std::string& text, std::initializer_list<std::string
 TEST_CASE("a textured quad under a dome reads each texel's uplifted reflectance",
           "[statistical][io]") {
     const LoadedScene s = load(domeScene(R"({"texture": "texels2x2.png", "encoding": "sRGB"})"));
-    // texels2x2.png, rows from the top: (200, 40, 30) (30, 180, 60) / (20, 50, 210) (128, 128, 128).
+    // texels2x2.png, rows from the top: (200, 40, 30) (30, 180, 60) / (20, 50, 210) (128, 128,
+    // 128).
     const int codes[2][2][3] = {{{200, 40, 30}, {30, 180, 60}}, {{20, 50, 210}, {128, 128, 128}}};
     for (int row = 0; row < 2; ++row) {
         for (int col = 0; col < 2; ++col) {
             // Texel centre: u = (col + 1/2) / 2, v = 1 - (row + 1/2) / 2; on the quad x = u, y = v.
             const double x = (col + 0.5) / 2, y = 1 - (row + 0.5) / 2;
             const int* c = codes[row][col];
-            const Spectrum rho = rgbToReflectance(srgbToLinear(c[0]), srgbToLinear(c[1]),
-                                                  srgbToLinear(c[2]));
+            const Spectrum rho =
+                rgbToReflectance(srgbToLinear(c[0]), srgbToLinear(c[1]), srgbToLinear(c[2]));
             for (double l : {430.0, 530.0, 630.0}) {
                 const Estimate e = radiance(*s.scene, Ray{{x, y, 1}, {0, 0, -1}}, l, 256, 4);
                 INFO("texel row " << row << " col " << col << ", " << l << " nm: L = " << e.mean
@@ -108,7 +110,8 @@ TEST_CASE("a fine checkerboard seen from far averages to the mean reflectance",
     const Estimate e = sampleMean(40000, [&](int k) {
         const Vec3 target{rng.uniform(), rng.uniform(), 0};
         auto sampler = Sampler::independent(9, 2, static_cast<uint64_t>(k));
-        return static_cast<double>(tracer.radiance(Ray{eye, normalize(target - eye)}, wl, sampler)[0]);
+        return static_cast<double>(
+            tracer.radiance(Ray{eye, normalize(target - eye)}, wl, sampler)[0]);
     });
     INFO("L = " << e.mean << " +- " << e.stderr_ << ", mean rho = " << mean);
     CHECK(std::abs(e.mean - mean) <= 4 * e.stderr_);
@@ -119,7 +122,8 @@ TEST_CASE("linear encoding reads the code values as reflectances", "[io]") {
     const LoadedScene s = load(domeScene(R"({"texture": "checker64.png", "encoding": "linear"})"));
     // Texel (0, 0) from the top left is code 50: rho = 50 / 255, flat. Its centre is
     // (u, v) = (1/128, 1 - 1/128).
-    const Estimate e = radiance(*s.scene, Ray{{1.0 / 128, 1 - 1.0 / 128, 1}, {0, 0, -1}}, 550, 16, 4);
+    const Estimate e =
+        radiance(*s.scene, Ray{{1.0 / 128, 1 - 1.0 / 128, 1}, {0, 0, -1}}, 550, 16, 4);
     CHECK(e.mean == Approx(50.0 / 255).epsilon(1e-4));
 }
 
@@ -132,8 +136,9 @@ TEST_CASE("bad textures: InputError naming file, key and line", "[io]") {
                      {"texture.json:2", "materials.tex.albedo.encoding", "unknown encoding"});
     requireLoadError(domeScene(R"({"texture": "texels2x2.png"})"),
                      {"texture.json:2", "materials.tex.albedo.encoding", "missing"});
-    requireLoadError(domeScene(R"({"texture": "texels2x2.png", "encoding": "sRGB"})", "no_uv_quad.obj"),
-                     {"texture.json:3", "shapes[0].material", "texture coordinates"});
+    requireLoadError(
+        domeScene(R"({"texture": "texels2x2.png", "encoding": "sRGB"})", "no_uv_quad.obj"),
+        {"texture.json:3", "shapes[0].material", "texture coordinates"});
     requireLoadError(R"({"format": "candela/1",
   "materials": {"tex": {"type": "diffuse", "albedo": {"texture": "texels2x2.png", "encoding": "sRGB"}}},
   "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "tex"}]})",
@@ -190,11 +195,11 @@ TEST_CASE("furnace: a white smooth-normal sphere mesh under a dome stays <= 1", 
             for (int k : {a, b, dd, a, dd, c}) idx << (first ? "" : ", ") << k, first = false;
         }
     }
-    const LoadedScene s = load(R"({"format": "candela/1",
+    const LoadedScene s =
+        load(R"({"format": "candela/1",
   "materials": {"white": {"type": "diffuse", "albedo": 1}},
   "shapes": [{"type": "mesh", "material": "white", "positions": [)" +
-                               p.str() + R"(], "indices": [)" + idx.str() + R"(], "normals": [)" +
-                               n.str() + R"(]}],
+             p.str() + R"(], "indices": [)" + idx.str() + R"(], "normals": [)" + n.str() + R"(]}],
   "lights": [{"type": "dome", "spectrum": "E", "radiance": {"value": 1, "unit": "W/m2/sr/nm"}}]})");
     PathSettings settings;
     const PathTracer tracer(*s.scene, settings);
@@ -206,7 +211,8 @@ TEST_CASE("furnace: a white smooth-normal sphere mesh under a dome stays <= 1", 
         const Vec3 target{r * std::cos(phi), r * std::sin(phi), 0};
         const Vec3 eye{0, 0, 5};
         auto sampler = Sampler::independent(3, 4, static_cast<uint64_t>(k));
-        return static_cast<double>(tracer.radiance(Ray{eye, normalize(target - eye)}, wl, sampler)[0]);
+        return static_cast<double>(
+            tracer.radiance(Ray{eye, normalize(target - eye)}, wl, sampler)[0]);
     });
     INFO("furnace L = " << e.mean << " +- " << e.stderr_);
     CHECK(e.mean <= 1.0 + 4 * e.stderr_);

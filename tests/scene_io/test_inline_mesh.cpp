@@ -43,8 +43,8 @@ void requireError(const std::string& text, const std::string& a, const std::stri
         FAIL("no InputError for: " << text);
     } catch (const InputError& e) {
         INFO(e.what());
-        CHECK_THAT(e.what(), Contains("inline.json:" + std::to_string(line) + ": ") && Contains(a) &&
-                                 Contains(b));
+        CHECK_THAT(e.what(), Contains("inline.json:" + std::to_string(line) + ": ") &&
+                                 Contains(a) && Contains(b));
     }
 }
 
@@ -83,9 +83,8 @@ TEST_CASE("inline mesh: per-vertex UVs and normals become per-corner, interpolat
 TEST_CASE("transform matrix: p' = M p (row-major), normals by the inverse transpose", "[io]") {
     // M scales x by 2 and translates by (1, 2, 3): vertex (2, 0, 1) -> (5, 2, 4). A normal
     // (1, 1, 0) goes to M^-T (1, 1, 0) = (0.5, 1, 0), normalised.
-    const LoadedScene s = load(withMesh(
-        std::string(kQuad) +
-        R"(, "normals": [1, 1, 0,  1, 1, 0,  1, 1, 0,  1, 1, 0],
+    const LoadedScene s = load(withMesh(std::string(kQuad) +
+                                        R"(, "normals": [1, 1, 0,  1, 1, 0,  1, 1, 0,  1, 1, 0],
              "transform": {"matrix": [2, 0, 0, 1,  0, 1, 0, 2,  0, 0, 1, 3,  0, 0, 0, 1]})"));
     const TriangleMesh& m = meshOf(s);
     CHECK(m.positions[2].x == Approx(5.0));

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <string>
 
+#include "../geometry/test_util.h"
 #include "geometry/embree_scene.h"
 #include "geometry/mesh_transform.h"
 #include "geometry/shape.h"
 #include "scene_io/mesh_file.h"
-#include "../geometry/test_util.h"
 
 using namespace candela;
 

@@ -50,7 +50,8 @@ double area(const TriangleMesh& m) {
     double a = 0;
     for (size_t t = 0; t < m.indices.size(); t += 3) {
         const Vec3& p0 = m.positions[m.indices[t]];
-        a += 0.5 * length(cross(m.positions[m.indices[t + 1]] - p0, m.positions[m.indices[t + 2]] - p0));
+        a += 0.5 *
+             length(cross(m.positions[m.indices[t + 1]] - p0, m.positions[m.indices[t + 2]] - p0));
     }
     return a;
 }
@@ -74,7 +75,8 @@ void checkGltfQuad(const std::string& file) {
     const struct {
         Vec3 p;
         double u, v;
-    } corners[] = {{{0, 0.5, 0}, 0, 0}, {{1, 0.5, 0}, 1, 0}, {{1, 0.5, -2}, 1, 1}, {{0, 0.5, -2}, 0, 1}};
+    } corners[] = {
+        {{0, 0.5, 0}, 0, 0}, {{1, 0.5, 0}, 1, 0}, {{1, 0.5, -2}, 1, 1}, {{0, 0.5, -2}, 0, 1}};
     REQUIRE(m.corner_uv.size() == 12);
     for (const auto& c : corners) {
         double u = -1, v = -1;
@@ -105,7 +107,10 @@ void checkPlySquare(const std::string& file) {
     CHECK(b.hi.y == Approx(1.5));
     CHECK(b.hi.z == Approx(0).margin(1e-12));
     CHECK(m.corner_normals.empty());
-    const double expected[5][5] = {{0, 0, 0, 0, 0}, {1, 0, 0, 1, 0}, {1, 1, 0, 1, 1}, {0, 1, 0, 0, 1},
+    const double expected[5][5] = {{0, 0, 0, 0, 0},
+                                   {1, 0, 0, 1, 0},
+                                   {1, 1, 0, 1, 1},
+                                   {0, 1, 0, 0, 1},
                                    {0.5, 1.5, 0, 0.5, 1.5}};
     for (const auto& e : expected) {
         double u = -1, v = -1;
@@ -150,7 +155,8 @@ TEST_CASE("a transform applies to file meshes too", "[io]") {
 }
 
 TEST_CASE("malformed or missing mesh files: InputError naming the file", "[io]") {
-    requireInputError([] { readMeshFile(data("no_such_mesh.ply")); }, "no_such_mesh.ply: cannot open");
+    requireInputError([] { readMeshFile(data("no_such_mesh.ply")); },
+                      "no_such_mesh.ply: cannot open");
     requireInputError([] { readMeshFile(data("truncated_binary.ply")); }, "truncated_binary.ply: ");
     requireInputError([] { readMeshFile(data("wrong_count.ply")); }, "wrong_count.ply: ");
     requireInputError([] { readMeshFile(data("not_an_image.png")); }, "not_an_image.png: ");
