@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/mpi_world.h"
 #include "app/progressive_run.h"
+#include "scene_io/scene_loader.h"
 #include "spectral/error.h"
 
 namespace candela {
@@ -59,6 +60,13 @@ int runCandela(int argc, char** argv) {
     add(registerConvertCommand(app));
     add(registerPipelineCheckCommand(app));
     add(registerValidateCommand(app));
+    add(registerImportCommand(app));
+    // pbrt-v4 scenes: --strict on the commands that load a scene (scene_loader.h).
+    bool pbrt_strict = false;
+    for (const char* name : {"render", "measure", "compare"})
+        app.get_subcommand(name)->add_flag(
+            "--strict", pbrt_strict,
+            "pbrt-v4 scenes: unsupported statements and parameters are errors (exit 2)");
 
     try {
         app.parse(argc, argv);
@@ -83,6 +91,8 @@ int runCandela(int argc, char** argv) {
         if (collective) MpiWorld::abortAll(code);
         return code;
     };
+
+    setPbrtStrictByDefault(pbrt_strict);
     try {
         for (auto& [sub, run] : commands)
             if (sub->parsed()) return run();

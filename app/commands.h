@@ -21,6 +21,7 @@ CommandRunner registerRenderCommand(CLI::App& app);
 CommandRunner registerCompareCommand(CLI::App& app);
 CommandRunner registerPipelineCheckCommand(CLI::App& app);
 CommandRunner registerValidateCommand(CLI::App& app);
+CommandRunner registerImportCommand(CLI::App& app);
 
 // Option checks with messages a user can read ("must be > 0, got -1"), where CLI11's own
 // PositiveNumber prints its range as a 300-digit number.

@@ -226,6 +226,37 @@ JsonDocument JsonDocument::parse(const std::string& text, const std::string& sou
     return doc;
 }
 
+JsonDocument JsonDocument::fromValue(nlohmann::json root, const std::string& source,
+                                     const std::map<std::string, JsonSourceLine>& locations) {
+    JsonDocument doc;
+    doc.source_ = source;
+    doc.root_ = std::move(root);
+    for (const auto& [pointer, where] : locations) {
+        doc.lines_[pointer] = where.line;
+        doc.sources_[pointer] = where.source;
+    }
+    return doc;
+}
+
+std::string JsonDocument::location(const std::string& pointer) const {
+    std::string p = pointer;
+    while (true) {
+        if (auto it = lines_.find(p); it != lines_.end()) {
+            auto s = sources_.find(p);
+            return (s == sources_.end() ? source_ : s->second) + ":" + std::to_string(it->second);
+        }
+        if (p.empty()) return source_ + ":1";
+        p = p.substr(0, p.rfind('/'));
+    }
+}
+
+bool JsonDocument::locates(const std::string& message) const {
+    if (message.rfind(source_ + ":", 0) == 0) return true;
+    for (const auto& [pointer, source] : sources_)
+        if (message.rfind(source + ":", 0) == 0) return true;
+    return false;
+}
+
 int JsonDocument::line(const std::string& pointer) const {
     std::string p = pointer;
     while (true) {

@@ -8,7 +8,7 @@
 namespace candela {
 
 void SceneContext::fail(const JsonLoc& at, const std::string& message) const {
-    throw InputError(doc_.source() + ":" + std::to_string(doc_.line(at.pointer)) + ": " +
+    throw InputError(doc_.location(at.pointer) + ": " +
                      (at.path.empty() ? std::string("(top level)") : at.path) + ": " + message);
 }
 

@@ -11,6 +11,7 @@
 #include "scene_io/file_materials.h"
 #include "scene_io/ies_file.h"
 #include "scene_io/json_document.h"
+#include "scene_io/pbrt_scene.h"
 #include "scene_io/scene_context.h"
 #include "scene_io/scene_materials.h"
 #include "scene_io/scene_meshes.h"
@@ -568,7 +569,36 @@ LoadedScene loadSceneFromText(const std::string& text, const std::string& source
     return out;
 }
 
+LoadedScene loadSceneFromDocument(const JsonDocument& doc, const std::string& dir,
+                                  const LoadOptions& options) {
+    const SceneContext ctx(doc, dir);
+    LoadedScene out;
+    out.path = doc.source();
+    Loader(ctx, options, out).load();
+    return out;
+}
+
+namespace {
+bool pbrt_strict_default = false;
+}  // namespace
+
+void setPbrtStrictByDefault(bool strict) { pbrt_strict_default = strict; }
+bool pbrtStrictByDefault() { return pbrt_strict_default; }
+
 LoadedScene loadScene(const std::string& path, const LoadOptions& options) {
+    if (isPbrtScenePath(path)) {
+        PbrtImportOptions pbrt;
+        pbrt.strict = options.strict;
+        const PbrtImport imported = importPbrtFile(path, pbrt);
+        for (const std::string& w : imported.warnings) {
+            if (options.warnings)
+                options.warnings->push_back(w);
+            else
+                std::cerr << "candela: warning: " << w << "\n";
+        }
+        const std::string dir = std::filesystem::path(path).parent_path().string();
+        return loadSceneFromDocument(imported.document(), dir.empty() ? "." : dir, options);
+    }
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open scene file");
     std::stringstream text;

@@ -55,13 +55,29 @@ struct LoadedScene {
     std::vector<std::string> warnings;
 };
 
+// pbrt-v4 files (scene_io/pbrt_scene.h): whether unsupported statements and parameters are
+// errors rather than warnings for loads that do not say (the CLI's --strict on render, measure
+// and compare sets it).
+void setPbrtStrictByDefault(bool strict);
+bool pbrtStrictByDefault();
+
 struct LoadOptions {
     const SpectrumOverride* override_spectrum = nullptr;  // `candela compare`
+    // pbrt-v4 files: unsupported input is an InputError instead of a warning.
+    bool strict = pbrtStrictByDefault();
+    // pbrt-v4 files: where the warnings go (once per kind, "<file>:<line>: ..."); null: stderr.
+    std::vector<std::string>* warnings = nullptr;
 };
 
+// A path ending in .pbrt is a pbrt-v4 scene, converted by importPbrtFile (pbrt_scene.h) and
+// loaded from that JSON; errors then name the pbrt file and line.
 LoadedScene loadScene(const std::string& path, const LoadOptions& options = {});
 // From text (tests); `source` names it in messages and `dir` resolves relative paths.
 LoadedScene loadSceneFromText(const std::string& text, const std::string& source,
                               const std::string& dir, const LoadOptions& options = {});
+// From a document already built (a converted pbrt-v4 scene: JsonDocument::fromValue).
+class JsonDocument;
+LoadedScene loadSceneFromDocument(const JsonDocument& doc, const std::string& dir,
+                                  const LoadOptions& options = {});
 
 }  // namespace candela

@@ -51,7 +51,7 @@ Spectrum parseSpectrum(const SceneContext& ctx, const nlohmann::json& v, const J
     } catch (const InputError& e) {
         // Errors from the spectral library carry no position: add it once.
         const std::string msg = e.what();
-        if (msg.rfind(ctx.doc().source() + ":", 0) == 0) throw;
+        if (ctx.doc().locates(msg)) throw;
         ctx.fail(at, msg);
     }
 }

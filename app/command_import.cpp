@@ -1,0 +1,71 @@
+// `candela import SCENE.pbrt -o SCENE.json [--strict]`: converts a pbrt-v4 scene (SPEC.md
+// section 9) to Candela's scene JSON (section 3). Mesh and texture files stay files, referred to
+// relative to the output's folder. The converted scene is loaded once before anything is written,
+// so every error (naming the pbrt file and line) comes first and no output is left behind.
+// Unsupported statements and parameters are reported on stderr, once per kind; --strict makes
+// them errors (exit 2).
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "app/commands.h"
+#include "picture_io/atomic_file.h"
+#include "scene_io/pbrt_scene.h"
+#include "scene_io/scene_loader.h"
+#include "spectral/error.h"
+
+namespace candela {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ImportCommand {
+    std::string scene;
+    std::string output;
+    bool strict = false;
+};
+
+int runImport(const ImportCommand& cmd) {
+    if (!isPbrtScenePath(cmd.scene))
+        throw InputError(cmd.scene + ": import reads pbrt-v4 scene files (.pbrt)");
+    const fs::path out_path(cmd.output);
+    std::string out_dir = out_path.parent_path().string();
+    if (out_dir.empty()) out_dir = ".";
+    if (!fs::is_directory(out_dir))
+        throw InputError(cmd.output + ": the output folder does not exist");
+    PbrtImportOptions options;
+    options.strict = cmd.strict;
+    options.paths_relative_to = out_dir;
+    options.output_stem = out_path.stem().string();
+    const PbrtImport imported = importPbrtFile(cmd.scene, options);
+    for (const std::string& w : imported.warnings) std::cerr << "candela: warning: " << w << "\n";
+    // Load it as written (paths relative to the output) before writing anything.
+    LoadOptions load;
+    load.strict = cmd.strict;
+    loadSceneFromDocument(imported.document(), out_dir, load);
+    AtomicFile file(out_path);
+    {
+        std::ofstream out(file.tempPath());
+        out << imported.scene.dump(2) << "\n";
+        if (!out) throw IoError(cmd.output + ": cannot write");
+    }
+    file.commit();
+    return 0;
+}
+
+}  // namespace
+
+CommandRunner registerImportCommand(CLI::App& app) {
+    auto cmd = std::make_shared<ImportCommand>();
+    auto* sub = app.add_subcommand(
+        "import", "Convert a pbrt-v4 scene (.pbrt) to a Candela scene file (JSON)");
+    sub->add_option("SCENE", cmd->scene, "pbrt-v4 scene file")->required();
+    sub->add_option("-o,--output", cmd->output, "Candela scene JSON to write")->required();
+    sub->add_flag("--strict", cmd->strict,
+                  "Unsupported pbrt-v4 statements and parameters are errors (exit 2)");
+    return [cmd] { return runImport(*cmd); };
+}
+
+}  // namespace candela
