@@ -5,6 +5,7 @@
 // Unsupported statements and parameters are reported on stderr, once per kind; --strict makes
 // them errors (exit 2).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,6 +21,34 @@ namespace candela {
 namespace {
 
 namespace fs = std::filesystem;
+
+// JSON as dump(2) but with arrays of numbers and strings on one line (meshes stay readable).
+void writePretty(std::ostream& out, const nlohmann::json& v, int indent) {
+    const std::string pad(indent, ' '), inner(indent + 2, ' ');
+    if (v.is_object() && !v.empty()) {
+        out << "{\n";
+        size_t i = 0;
+        for (auto it = v.begin(); it != v.end(); ++it, ++i) {
+            out << inner << nlohmann::json(it.key()).dump() << ": ";
+            writePretty(out, *it, indent + 2);
+            out << (i + 1 < v.size() ? ",\n" : "\n");
+        }
+        out << pad << "}";
+    } else if (v.is_array() && !v.empty() &&
+               std::any_of(v.begin(), v.end(), [](const nlohmann::json& e) {
+                   return e.is_object() || e.is_array();
+               })) {
+        out << "[\n";
+        for (size_t i = 0; i < v.size(); ++i) {
+            out << inner;
+            writePretty(out, v[i], indent + 2);
+            out << (i + 1 < v.size() ? ",\n" : "\n");
+        }
+        out << pad << "]";
+    } else {
+        out << v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    }
+}
 
 struct ImportCommand {
     std::string scene;
@@ -48,7 +77,8 @@ int runImport(const ImportCommand& cmd) {
     AtomicFile file(out_path);
     {
         std::ofstream out(file.tempPath());
-        out << imported.scene.dump(2) << "\n";
+        writePretty(out, imported.scene, 0);
+        out << "\n";
         if (!out) throw IoError(cmd.output + ": cannot write");
     }
     file.commit();

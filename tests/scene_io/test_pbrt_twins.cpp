@@ -29,6 +29,8 @@ struct MeanLuminance {
 // Mean over the picture of the per-pixel luminance (cd/m2), and its standard error from the
 // pixel-to-pixel scatter (an upper bound on the Monte Carlo error of the mean: the picture's own
 // structure adds to the scatter).
+LoadedScene loadText(const std::string& text);
+
 MeanLuminance renderMean(const LoadedScene& s, int spp, uint64_t seed = 1) {
     const CameraSpec& c = *s.camera;
     const PerspectiveCamera camera(c.from, c.to, c.up, c.fov_deg, c.width, c.height);
@@ -49,6 +51,29 @@ MeanLuminance renderMean(const LoadedScene& s, int spp, uint64_t seed = 1) {
     m.mean = sum / n;
     m.standard_error = std::sqrt(std::max(0.0, sum2 / n - m.mean * m.mean) / (n - 1));
     return m;
+}
+
+// Mean luminance of a centred camera's picture over a floor lit on axis: the mean over pixel
+// centres of cos^3 theta (E = I cos^3 theta / h^2 on the plane) for the given horizontal fov.
+double meanCos3(double fov_h_deg, int w, int h) {
+    const double t = std::tan(fov_h_deg * M_PI / 360.0);
+    double sum = 0;
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            const double x = (2 * (i + 0.5) / w - 1) * t;
+            const double y = (2 * (j + 0.5) / h - 1) * t * h / w;
+            sum += std::pow(1.0 / std::sqrt(1 + x * x + y * y), 3);
+        }
+    return sum / (w * h);
+}
+
+void checkTwin(const std::string& text, double expected_cd_m2, int spp) {
+    const LoadedScene s = loadText(text);
+    const MeanLuminance ours = renderMean(s, spp);
+    INFO("expected " << expected_cd_m2 << " cd/m2, Candela " << ours.mean << " +- "
+                     << ours.standard_error);
+    CHECK(std::abs(ours.mean - expected_cd_m2) < 0.02 * expected_cd_m2);
+    CHECK(ours.standard_error < 0.005 * expected_cd_m2);
 }
 
 LoadedScene loadText(const std::string& text) {
@@ -83,4 +108,110 @@ TEST_CASE("pbrt twin: the pbrt-v4 Cornell fixture renders to the mean of pbrt-v4
     INFO("pbrt-v4 " << pbrt_mean << " +- " << pbrt_se << " cd/m2, Candela " << ours.mean << " +- "
                     << ours.standard_error);
     CHECK(std::abs(ours.mean - pbrt_mean) < std::max(0.02 * pbrt_mean, 3 * sigma));
+}
+
+TEST_CASE("pbrt twin: a closed diffuse box of emitters (power per triangle) is a furnace",
+          "[pbrt][twin]") {
+    // Six inward faces, each a 2 x 2 m quad of two 2 m2 triangles, diffuse 0.5, every one an
+    // area light with "power" 2 pi. pbrt-v4 (DiffuseAreaLight::Create) makes one light per
+    // triangle: L_e = scale / int(ybar D65) x power / (pi A) with A = 2 m2, i.e. int ybar L_e =
+    // 2 pi / (2 pi) = 1 (cd/m2 in Candela's reading). In a closed box of albedo rho = 0.5 the
+    // radiance everywhere is L_e (1 + rho + rho^2 + ... + rho^maxdepth) = 2 L_e for maxdepth 60
+    // (to 1e-18): mean luminance 2 cd/m2.
+    const std::string quad = "Shape \"trianglemesh\" \"integer indices\" [0 1 2 0 2 3] \"point3 P\" ";
+    const std::string text =
+        "LookAt 0 0 0  0 0 1  0 1 0\nCamera \"perspective\" \"float fov\" 60\n"
+        "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\n"
+        "Integrator \"path\" \"integer maxdepth\" 60\nWorldBegin\n"
+        "Material \"diffuse\" \"float reflectance\" 0.5\n"
+        "AreaLightSource \"diffuse\" \"float power\" 6.283185307179586\n"
+        // Wound so that cross(p1 - p0, p2 - p0) points out of the box; ReverseOrientation
+        // turns every emitting side in.
+        "ReverseOrientation\n" +
+        quad + "[-1 -1 -1  1 -1 -1  1 -1 1  -1 -1 1]\n" +  // floor, outward -y
+        quad + "[-1 1 -1  -1 1 1  1 1 1  1 1 -1]\n" +      // ceiling, +y
+        quad + "[-1 -1 -1  -1 -1 1  -1 1 1  -1 1 -1]\n" +  // x = -1, -x
+        quad + "[1 -1 -1  1 1 -1  1 1 1  1 -1 1]\n" +      // x = +1, +x
+        quad + "[-1 -1 -1  -1 1 -1  1 1 -1  1 -1 -1]\n" +  // z = -1, -z
+        quad + "[-1 -1 1  1 -1 1  1 1 1  -1 1 1]\n";       // z = +1, +z
+    checkTwin(text, 2.0, 64);
+}
+
+TEST_CASE("pbrt twin: a matte quad under a uniform infinite light with illuminance",
+          "[pbrt][twin]") {
+    // "infinite" with "illuminance" E = 2 lx: pbrt-v4 sets scale = E / pi (lights.cpp, k_e = pi
+    // for a uniform sky), so L = 2 / pi cd/m2. A Lambertian quad of reflectance 0.5 filling the
+    // picture (100 m wide, seen from 1 m with a 30 deg fov) reflects 0.5 L = 1 / pi cd/m2.
+    const std::string text =
+        "LookAt 0 1 0  0 0 0  0 0 1\nCamera \"perspective\" \"float fov\" 30\n"
+        "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\nWorldBegin\n"
+        "LightSource \"infinite\" \"float illuminance\" 2\n"
+        "Material \"diffuse\" \"rgb reflectance\" [0.5 0.5 0.5]\n"
+        "Shape \"bilinearmesh\" \"point3 P\" [-50 0 -50  50 0 -50  -50 0 50  50 0 50]\n";
+    checkTwin(text, 1.0 / M_PI, 256);
+}
+
+TEST_CASE("pbrt twin: a textured quad under a uniform infinite light", "[pbrt][twin]") {
+    // grey.png is sRGB code 188 everywhere: linear ((188/255 + 0.055) / 1.055)^2.4 = 0.50289
+    // (IEC 61966-2-1), a grey, which pbrt-v4's RGBAlbedoSpectrum (and Candela's fit) turn into
+    // that flat reflectance. Under L = 1 cd/m2 (scale 1, D65) the quad reflects 0.50289 cd/m2.
+    const double rho = std::pow((188.0 / 255 + 0.055) / 1.055, 2.4);
+    const std::string text =
+        "LookAt 0 1 0  0 0 0  0 0 1\nCamera \"perspective\" \"float fov\" 30\n"
+        "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\nWorldBegin\n"
+        "LightSource \"infinite\"\n"
+        "Texture \"g\" \"spectrum\" \"imagemap\" \"string filename\" \"grey.png\"\n"
+        "Material \"diffuse\" \"texture reflectance\" \"g\"\n"
+        "Shape \"trianglemesh\" \"point3 P\" [-50 0 -50  50 0 -50  50 0 50  -50 0 50]\n"
+        "  \"point2 uv\" [0 0 1 0 1 1 0 1] \"integer indices\" [0 1 2 0 2 3]\n";
+    checkTwin(text, rho, 256);
+}
+
+TEST_CASE("pbrt twin: a spot with power lights the floor below it as I / h^2", "[pbrt][twin]") {
+    // spot, "power" 100 lm, coneangle 30, conedeltaangle 10: pbrt-v4 (SpotLight::Create) sets
+    // I = 100 / k_e, k_e = 2 pi ((1 - cos 20) + (cos 20 - cos 30) / 2) = 0.610355 sr, so
+    // I = 163.839 cd inside 20 deg. On a floor of reflectance 0.5 at h = 2 m: E = I cos^3 theta /
+    // h^2 and L = 0.5 E / pi. The camera at the spot looks straight down with fov 4 deg (all
+    // within the full cone).
+    const double c20 = std::cos(20 * M_PI / 180), c30 = std::cos(30 * M_PI / 180);
+    const double I = 100 / (2 * M_PI * ((1 - c20) + (c20 - c30) / 2));
+    const double expected = 0.5 * I / 4 / M_PI * meanCos3(4, 16, 16);
+    const std::string text =
+        "LookAt 0 2 0  0 0 0  0 0 1\nCamera \"perspective\" \"float fov\" 4\n"
+        "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\nWorldBegin\n"
+        "LightSource \"spot\" \"float power\" 100 \"float coneangle\" 30 "
+        "\"float conedeltaangle\" 10 \"point3 from\" [0 2 0] \"point3 to\" [0 0 0]\n"
+        "Material \"diffuse\" \"float reflectance\" 0.5\n"
+        "Shape \"bilinearmesh\" \"point3 P\" [-50 0 -50  50 0 -50  -50 0 50  50 0 50]\n";
+    checkTwin(text, expected, 16);
+}
+
+TEST_CASE("pbrt twin: a smooth conductor mirrors a uniform sky by its normal-incidence Fresnel",
+          "[pbrt][twin]") {
+    // conductor eta 0.2, k 3, roughness 0: seen straight down (fov 2 deg, so within 1.5 deg of
+    // normal incidence, where F changes by < 1e-4) it reflects F0 L with
+    // F0 = ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2) = (0.64 + 9) / (1.44 + 9) = 0.923372 and the sky's
+    // L = 1 cd/m2 (infinite, scale 1).
+    const double F0 = (0.64 + 9) / (1.44 + 9);
+    const std::string text =
+        "LookAt 0 1 0  0 0 0  0 0 1\nCamera \"perspective\" \"float fov\" 2\n"
+        "Film \"rgb\" \"integer xresolution\" 8 \"integer yresolution\" 8\nWorldBegin\n"
+        "LightSource \"infinite\"\n"
+        "Material \"conductor\" \"float eta\" 0.2 \"float k\" 3\n"
+        "Shape \"bilinearmesh\" \"point3 P\" [-50 0 -50  50 0 -50  -50 0 50  50 0 50]\n";
+    checkTwin(text, F0, 16);
+}
+
+TEST_CASE("pbrt twin: a smooth dielectric sphere vanishes in a uniform sky", "[pbrt][twin]") {
+    // A closed, non-absorbing dielectric (eta 1.5) in a uniform radiance field L leaves the
+    // field uniform (every path out of it ends on the sky, each splitting conserving energy:
+    // R + T = 1), so every pixel - glass or not - sees L = 1 cd/m2, with enough bounces
+    // (maxdepth 100: the light trapped after 100 internal reflections is < 1e-6).
+    const std::string text =
+        "LookAt 0 0 -3  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" 40\n"
+        "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\n"
+        "Integrator \"path\" \"integer maxdepth\" 100\nWorldBegin\n"
+        "LightSource \"infinite\"\n"
+        "Material \"dielectric\" \"float eta\" 1.5\nShape \"sphere\"\n";
+    checkTwin(text, 1.0, 64);
 }

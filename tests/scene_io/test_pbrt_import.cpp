@@ -1,0 +1,338 @@
+// The pbrt-v4 reader (scene_io/pbrt_tokenizer, pbrt_parser, pbrt_scene): hand-written scenes
+// against the Candela JSON written by hand next to them (tests/data/scene_io/pbrt/README.md), the
+// units pbrt-v4 applies, unsupported input, errors that name the pbrt file and line, the import
+// round trip, and a fuzz of the tokenizer, parser and converter.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "scene_io/json_document.h"
+#include "scene_io/pbrt_parser.h"
+#include "scene_io/pbrt_scene.h"
+#include "scene_io/scene_loader.h"
+#include "spectral/error.h"
+#include "spectral/named_spectra.h"
+#include "transport/renderer.h"
+
+using namespace candela;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kDir = fs::path(CANDELA_TEST_DATA_DIR) / "scene_io" / "pbrt";
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Equal JSON, numbers to 1e-9 relative (1e-12 absolute); the first difference is reported.
+bool sameJson(const json& a, const json& b, const std::string& path, std::string* why) {
+    if (a.is_number() && b.is_number()) {
+        const double x = a.get<double>(), y = b.get<double>();
+        if (std::abs(x - y) <= 1e-12 + 1e-9 * std::max(std::abs(x), std::abs(y))) return true;
+        *why = path + ": " + a.dump() + " != " + b.dump();
+        return false;
+    }
+    if (a.type() != b.type()) {
+        *why = path + ": " + a.dump() + " != " + b.dump();
+        return false;
+    }
+    if (a.is_object()) {
+        for (auto it = a.begin(); it != a.end(); ++it)
+            if (!b.contains(it.key())) {
+                *why = path + "/" + it.key() + ": unexpected";
+                return false;
+            }
+        for (auto it = b.begin(); it != b.end(); ++it) {
+            if (!a.contains(it.key())) {
+                *why = path + "/" + it.key() + ": missing";
+                return false;
+            }
+            if (!sameJson(a[it.key()], *it, path + "/" + it.key(), why)) return false;
+        }
+        return true;
+    }
+    if (a.is_array()) {
+        if (a.size() != b.size()) {
+            *why = path + ": " + std::to_string(a.size()) + " elements, expected " +
+                   std::to_string(b.size());
+            return false;
+        }
+        for (size_t i = 0; i < a.size(); ++i)
+            if (!sameJson(a[i], b[i], path + "/" + std::to_string(i), why)) return false;
+        return true;
+    }
+    if (a != b) {
+        *why = path + ": " + a.dump() + " != " + b.dump();
+        return false;
+    }
+    return true;
+}
+
+PbrtImport importText(const std::string& text, bool strict = false) {
+    PbrtImportOptions o;
+    o.strict = strict;
+    return importPbrtText(text, "test.pbrt", kDir.string(), o);
+}
+
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("pbrt import: each hand-written scene becomes the JSON written by hand beside it",
+          "[pbrt]") {
+    for (const char* name : {"camera_film", "transforms", "materials", "lights", "instances"}) {
+        const fs::path pbrt = kDir / (std::string(name) + ".pbrt");
+        const PbrtImport got = importPbrtFile(pbrt.string());
+        const json expected = json::parse(readText(kDir / (std::string(name) + ".json")));
+        std::string why;
+        INFO(name << ": " << got.scene.dump());
+        CHECK(sameJson(got.scene, expected, "", &why));
+        INFO(why);
+        CHECK(why.empty());
+        // And it loads: the same in-memory scene the JSON loader builds from it.
+        std::vector<std::string> warnings;
+        LoadOptions options;
+        options.warnings = &warnings;
+        const LoadedScene s = loadScene(pbrt.string(), options);
+        CHECK(s.scene->shapeCount() >= expected["shapes"].size());
+    }
+}
+
+TEST_CASE("pbrt import: unsupported input is reported once per kind with file and line",
+          "[pbrt]") {
+    const std::string text =
+        "WorldBegin\n"
+        "LightSource \"goniometric\" \"string filename\" \"x.exr\"\n"
+        "LightSource \"goniometric\"\n"
+        "Shape \"sphere\" \"float zmax\" 0.5\n"
+        "Shape \"sphere\" \"float zmax\" 0.25 \"float wobble\" 3\n"
+        "Shape \"cylinder\"\n"
+        "MakeNamedMedium \"fog\" \"string type\" \"homogeneous\"\n";
+    const PbrtImport got = importText(text);
+    REQUIRE(got.warnings.size() == 5);
+    CHECK(got.warnings[0].rfind("test.pbrt:2: LightSource \"goniometric\"", 0) == 0);
+    CHECK(got.warnings[1].rfind("test.pbrt:4: a partial sphere", 0) == 0);
+    CHECK(got.warnings[2].rfind("test.pbrt:5: Shape \"sphere\": parameter \"wobble\"", 0) == 0);
+    CHECK(got.warnings[3].rfind("test.pbrt:6: Shape \"cylinder\"", 0) == 0);
+    CHECK(got.warnings[4].rfind("test.pbrt:7: MakeNamedMedium", 0) == 0);
+    CHECK(got.scene["shapes"].size() == 2);
+    // --strict: the first one is an error.
+    CHECK(errorOf([&] { importText(text, true); }).rfind("test.pbrt:2: LightSource", 0) == 0);
+}
+
+TEST_CASE("pbrt import: named spectra, RGB uplifts and the conductor's reflectance as pbrt-v4",
+          "[pbrt]") {
+    SECTION("metal-Au-eta / -k are pbrt-v4's tables, as data/pbrt has them") {
+        const PbrtImport got = importText(
+            "WorldBegin\nMaterial \"conductor\" \"spectrum eta\" \"metal-Au-eta\" "
+            "\"spectrum k\" \"metal-Au-k\"\nShape \"sphere\"\n");
+        const json& m = got.scene["materials"]["material_1"];
+        // First and last rows of pbrt-v4's Au_eta and Au_k (src/pbrt/util/spectrum.cpp).
+        CHECK(m["eta"]["nm"][0].get<double>() == Approx(298.75705));
+        CHECK(m["eta"]["values"][0].get<double>() == Approx(1.795));
+        CHECK(m["k"]["values"][0].get<double>() == Approx(1.920375));
+        CHECK(m["eta"]["nm"].size() == 56);
+    }
+    SECTION("conductor default is pbrt-v4's copper") {
+        const PbrtImport got = importText("WorldBegin\nMaterial \"conductor\"\nShape \"sphere\"\n");
+        CHECK(got.scene["materials"]["material_1"]["eta"]["nm"].size() == 56);
+    }
+    SECTION("stdillum-* are Candela's CIE illuminants; glass-BK7 pbrt-v4's table") {
+        const PbrtImport got = importText(
+            "WorldBegin\nLightSource \"point\" \"spectrum I\" \"stdillum-F11\"\n"
+            "Material \"dielectric\" \"spectrum eta\" \"glass-BK7\"\nShape \"sphere\"\n");
+        CHECK(got.scene["lights"][0]["spectrum"] == "F11");
+        const json& ior = got.scene["materials"]["material_1"]["ior"];
+        CHECK(ior["nm"][0] == 300);
+        CHECK(ior["values"][0].get<double>() == Approx(1.5527702635739).epsilon(1e-12));
+    }
+    SECTION("conductor reflectance r: eta 1, k = 2 sqrt(r) / sqrt(1 - r) (r = 0.5: k = 2)") {
+        const PbrtImport got = importText(
+            "WorldBegin\nMaterial \"conductor\" \"float reflectance\" 0.5\nShape \"sphere\"\n");
+        const json& m = got.scene["materials"]["material_1"];
+        CHECK(m["eta"] == 1);
+        for (const auto& k : m["k"]["values"]) CHECK(k.get<double>() == Approx(2.0));
+    }
+    SECTION("RGB illuminant: 2 m S(rgb / 2m) x D65, normalised by D65's photometric integral") {
+        // rgb (1, 1, 1): m = 1, S(0.5, 0.5, 0.5) = 0.5 exactly (a grey), so the spectrum is D65
+        // itself and the luminance factor 1: L = scale = 3 cd/m2.
+        const PbrtImport got =
+            importText("WorldBegin\nLightSource \"infinite\" \"rgb L\" [1 1 1] \"float scale\" 3\n");
+        const json& l = got.scene["lights"][0];
+        CHECK(l["radiance"]["value"].get<double>() == Approx(3.0).epsilon(1e-9));
+        const Spectrum d65 = namedSpectrum("D65");
+        const auto& nm = l["spectrum"]["nm"];
+        const auto& v = l["spectrum"]["values"];
+        for (size_t i = 0; i < nm.size(); i += 10)
+            CHECK(v[i].get<double>() == Approx(d65(nm[i].get<double>())).epsilon(1e-9));
+        // rgb (2, 0, 0) (a red of twice the luminance of rgb (1, 0, 0)): factor = 2 x that of
+        // (1, 0, 0); both below 1 since red carries less luminance than white.
+        const PbrtImport red1 = importText("WorldBegin\nLightSource \"infinite\" \"rgb L\" [1 0 0]\n");
+        const PbrtImport red2 = importText("WorldBegin\nLightSource \"infinite\" \"rgb L\" [2 0 0]\n");
+        const double f1 = red1.scene["lights"][0]["radiance"]["value"];
+        const double f2 = red2.scene["lights"][0]["radiance"]["value"];
+        CHECK(f2 == Approx(2 * f1).epsilon(1e-9));
+        // Y of linear sRGB (1, 0, 0) relative to white is 0.2126 (the sRGB luminance row): the
+        // uplift reproduces the colour, so the luminance factor is that to a few 1e-4.
+        CHECK(f1 == Approx(0.2126).margin(2e-3));
+    }
+}
+
+TEST_CASE("pbrt import: loader errors on the converted scene name the pbrt file and line",
+          "[pbrt]") {
+    // A negative radius passes the converter; the JSON loader rejects it and cites line 3.
+    const PbrtImport got = importText("WorldBegin\n\nShape \"sphere\" \"float radius\" -1\n");
+    const std::string e =
+        errorOf([&] { loadSceneFromDocument(got.document(), kDir.string()); });
+    CHECK(e.rfind("test.pbrt:3: shapes[0]", 0) == 0);
+    CHECK(e.find("radius") != std::string::npos);
+    // A value from an included file names that file.
+    const fs::path tmp = fs::temp_directory_path() / "candela_pbrt_include_test";
+    fs::create_directories(tmp);
+    {
+        std::ofstream(tmp / "main.pbrt") << "WorldBegin\nInclude \"part.pbrt\"\n";
+        std::ofstream(tmp / "part.pbrt") << "# part\nShape \"disk\" \"float radius\" 0\n";
+    }
+    const std::string e2 = errorOf([&] { loadScene((tmp / "main.pbrt").string()); });
+    CHECK(e2.find("part.pbrt:2: ") != std::string::npos);
+    fs::remove_all(tmp);
+}
+
+TEST_CASE("pbrt import: malformed input is an InputError naming the file and line", "[pbrt]") {
+    struct Case {
+        const char* text;
+        const char* starts;
+    };
+    const Case cases[] = {
+        {"WorldBegin\nShape \"sphere\" \"float radius\" [ 1\n", "test.pbrt:2: unterminated '['"},
+        {"WorldBegin\nShape \"sphere\n", "test.pbrt:2: unterminated string"},
+        {"WorldBegin\nShape \"sphere\" \"string radius\" \"big\"\n",
+         "test.pbrt:2: Shape \"sphere\": parameter \"radius\" must be float"},
+        {"WorldBegin\n\nShape \"sphere\" \"integer radius\" 1.5\n", "test.pbrt:3: integer"},
+        {"WorldBegin\nInclude \"no/such/file.pbrt\"\n", "test.pbrt:2: cannot read included"},
+        {"WorldBegin\nShape \"plymesh\" \"string filename\" \"missing.ply\"\n",
+         "test.pbrt:2: Shape \"plymesh\": cannot read mesh file"},
+        {"WorldBegin\nMaterial \"dielectric\" \"spectrum eta\" \"glass-Unobtainium\"\n",
+         "test.pbrt:2: Material \"dielectric\": \"eta\": \"glass-Unobtainium\" is neither"},
+        {"WorldBegin\nTexture \"t\" \"spectrum\" \"imagemap\" \"string filename\" "
+         "\"not_an_image.png\"\n",
+         "test.pbrt:2: Texture \"t\": cannot read image"},
+        {"WorldBegin\nFrobnicate 1 2 3\n", "test.pbrt:2: unknown statement \"Frobnicate\""},
+        {"LookAt 0 0 0 0 0 0 0 1 0\n", "test.pbrt:1: LookAt"},
+        {"WorldBegin\nNamedMaterial \"nope\"\n", "test.pbrt:2: NamedMaterial: no material"},
+        {"WorldBegin\nShape \"sphere\" \"point3 P\" [ 1 2 ]\n", "test.pbrt:2: point parameter"},
+        {"WorldBegin\nAttributeEnd\n", "test.pbrt:2: unmatched AttributeEnd"},
+        {"WorldBegin\nShape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] "
+         "\"integer indices\" [0 1 5]\n",
+         "test.pbrt:2: Shape \"trianglemesh\": index 5 is out of range"},
+    };
+    for (const Case& c : cases) {
+        INFO(c.text);
+        const std::string e = errorOf([&] { importText(c.text); });
+        CHECK(e.rfind(c.starts, 0) == 0);
+        INFO(e);
+    }
+}
+
+TEST_CASE("pbrt import: import -> JSON -> load is the scene loading the .pbrt builds", "[pbrt]") {
+    for (const char* name : {"pbrt-v4_cornell_spectral", "lights", "materials", "instances"}) {
+        const fs::path pbrt = kDir / (std::string(name) + ".pbrt");
+        const LoadedScene direct = loadScene(pbrt.string());
+        // What `candela import` writes, read back as text (paths relative to the same folder).
+        const std::string written = importPbrtFile(pbrt.string()).scene.dump(2);
+        const LoadedScene back = loadSceneFromText(written, "back.json", kDir.string());
+        INFO(name);
+        REQUIRE(direct.scene->shapeCount() == back.scene->shapeCount());
+        REQUIRE(direct.scene->lights().size() == back.scene->lights().size());
+        for (size_t i = 0; i < direct.scene->shapeCount(); ++i) {
+            const auto& a = direct.scene->shape(static_cast<unsigned>(i));
+            const auto& b = back.scene->shape(static_cast<unsigned>(i));
+            CHECK(a.shape->area_m2() == b.shape->area_m2());
+            CHECK((a.light != nullptr) == (b.light != nullptr));
+        }
+        CHECK(direct.spp == back.spp);
+        CHECK(direct.max_depth == back.max_depth);
+        CHECK(direct.spectral.min_nm == back.spectral.min_nm);
+        CHECK(direct.spectral.max_nm == back.spectral.max_nm);
+        REQUIRE(direct.camera.has_value() == back.camera.has_value());
+        // The same scene renders to the same pixels (same seed), bit for bit.
+        const CameraSpec c = direct.camera ? *direct.camera
+                                           : CameraSpec{{0, 3, 6}, {0, 0, 0}, {0, 1, 0}, 60, 8, 6};
+        const PerspectiveCamera camera(c.from, c.to, c.up, c.fov_deg, 8, 6);
+        const SpectralEstimator estimator(360, 830, 47);
+        Film fa(8, 6, estimator), fb(8, 6, estimator);
+        renderCamera(*direct.scene, camera, PathSettings{}, 2, 7, 1, fa);
+        renderCamera(*back.scene, camera, PathSettings{}, 2, 7, 1, fb);
+        for (int y = 0; y < 6; ++y)
+            for (int x = 0; x < 8; ++x)
+                CHECK(fa.value(x, y, SpectralEstimator::kPhotometric) ==
+                      fb.value(x, y, SpectralEstimator::kPhotometric));
+    }
+}
+
+TEST_CASE("pbrt import: fuzzed scenes never crash, and every failure names a file and line",
+          "[pbrt][fuzz]") {
+    // Deterministic mutations of the hand-written scenes: delete, duplicate or swap tokens
+    // (whitespace-separated words), flip bytes, truncate.
+    std::vector<std::string> seeds;
+    for (const char* name : {"camera_film", "transforms", "materials", "lights", "instances",
+                             "pbrt-v4_cornell_spectral"})
+        seeds.push_back(readText(kDir / (std::string(name) + ".pbrt")));
+    std::mt19937 rng(20261216);
+    int failures = 0, successes = 0;
+    for (int iteration = 0; iteration < 3000; ++iteration) {
+        std::string text = seeds[iteration % seeds.size()];
+        const int mutations = 1 + static_cast<int>(rng() % 3);
+        for (int m = 0; m < mutations && !text.empty(); ++m) {
+            const size_t a = rng() % text.size();
+            const size_t b = rng() % text.size();
+            const size_t len = 1 + rng() % 12;
+            switch (rng() % 5) {
+                case 0: text.erase(a, len); break;                              // delete
+                case 1: text.insert(a, text.substr(b, len)); break;              // duplicate
+                case 2: {                                                        // swap
+                    const std::string x = text.substr(a, len), y = text.substr(b, len);
+                    if (a + len <= b || b + len <= a) {
+                        text.replace(std::max(a, b), len, a > b ? x : y);
+                        text.replace(std::min(a, b), len, a > b ? y : x);
+                    }
+                    break;
+                }
+                case 3: text[a] = static_cast<char>(text[a] ^ (1 << (rng() % 8))); break;  // flip
+                default: text.resize(a); break;                                 // truncate
+            }
+        }
+        try {
+            const PbrtImport got = importText(text);
+            // Loading is part of the reader's contract too (but not rendering: keep it fast).
+            loadSceneFromDocument(got.document(), kDir.string());
+            ++successes;
+        } catch (const InputError& e) {
+            ++failures;
+            const std::string msg = e.what();
+            // "<file>:<line>: ..." with a line number.
+            const size_t colon = msg.find(".pbrt:");
+            INFO(msg);
+            REQUIRE(colon != std::string::npos);
+            REQUIRE(std::isdigit(static_cast<unsigned char>(msg[colon + 6])));
+        }
+    }
+    INFO(successes << " imported, " << failures << " rejected");
+    CHECK(failures > 100);
+    CHECK(successes > 100);
+}
