@@ -103,7 +103,10 @@ TEST_CASE("import and render of bad pbrt input exit 2 naming file and line, writ
     };
     for (const Case& c : cases) {
         TempDir dir;
-        write(dir.work / "junk.ply", "ply\nformat ascii 1.0\nelement vertex 3\nthis is not a ply\n");
+        // (A header declaring an element without properties, then text, makes Assimp 5.2 loop
+        // forever: reported, not tested here.)
+        write(dir.work / "junk.ply",
+              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1 2\n");
         write(dir.work / "junk.png", "not a picture\n");
         write(dir.work / "bad.pbrt", c.text);
         const auto before = listing(dir.work);
