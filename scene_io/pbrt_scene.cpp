@@ -149,11 +149,12 @@ class Converter {
     }
 
     // Unsupported input: once per kind (strict: an error).
-    void unsupported(const std::string& kind, const PbrtLocation& loc, const std::string& what) {
+    void unsupported(const std::string& kind, const PbrtLocation& loc, const std::string& what,
+                     const std::string& outcome = "skipped") {
         if (options_.strict)
             throw InputError(loc.str() + ": " + what + " is not supported (--strict)");
         if (reported_.insert(kind).second)
-            out_.warnings.push_back(loc.str() + ": " + what + " is not supported (skipped)");
+            out_.warnings.push_back(loc.str() + ": " + what + " is not supported (" + outcome + ")");
     }
 
   private:
@@ -734,13 +735,13 @@ class Converter {
         if (au == 0 && av == 0) return std::nullopt;
         if (au > 1 || av > 1) {
             unsupported("roughness > 1", p.statement().loc,
-                        p.what() + ": a GGX alpha above 1 (clamped to 1)");
+                        p.what() + ": a GGX alpha above 1", "clamped to 1");
         }
         const double cu = std::min(au, 1.0), cv = std::min(av, 1.0);
         if (cu == cv || isotropic_only) {
             if (cu != cv)
                 unsupported("anisotropic coating", p.statement().loc,
-                            p.what() + ": anisotropic roughness of a coating (uroughness used)");
+                            p.what() + ": anisotropic roughness of a coating", "uroughness used");
             return num(cu);
         }
         return json::array({num(cu), num(cv)});
@@ -835,7 +836,7 @@ class Converter {
             p.findTyped("g", {"float"});
         } else {
             unsupported("material " + type, st.loc,
-                        "Material \"" + type + "\" (replaced by a diffuse of its reflectance or 0.5)");
+                        "Material \"" + type + "\"", "replaced by a diffuse of its reflectance or 0.5");
             json albedo = num(0.5);
             const PbrtParam* r = p.find("reflectance");
             if (r && r->type != "texture") {
@@ -1184,11 +1185,11 @@ class Converter {
             const double r = p.getFloat("radius", 1);
             if (p.getFloat("zmin", -r) != -r || p.getFloat("zmax", r) != r ||
                 p.getFloat("phimax", 360) != 360)
-                unsupported("partial sphere", st.loc, "a partial sphere (zmin/zmax/phimax): drawn whole");
+                unsupported("partial sphere", st.loc, "a partial sphere (zmin/zmax/phimax)", "drawn whole");
             auto s = uniformScale(m);
             if (!s) {
                 unsupported("sphere transform", st.loc,
-                            "a sphere under a non-uniform scale or shear (drawn with the mean scale)");
+                            "a sphere under a non-uniform scale or shear", "drawn with the mean scale");
                 s = std::cbrt(std::abs(m.det3()));
             }
             const double radius = r * *s;
@@ -1199,11 +1200,11 @@ class Converter {
         } else if (type == "disk") {
             const double h = p.getFloat("height", 0), r = p.getFloat("radius", 1);
             if (p.getFloat("innerradius", 0) != 0 || p.getFloat("phimax", 360) != 360)
-                unsupported("partial disk", st.loc, "an annulus or partial disk: drawn whole");
+                unsupported("partial disk", st.loc, "an annulus or partial disk", "drawn whole");
             auto s = uniformScale(m);
             if (!s) {
                 unsupported("disk transform", st.loc,
-                            "a disk under a non-uniform scale or shear (drawn with the mean scale)");
+                            "a disk under a non-uniform scale or shear", "drawn with the mean scale");
                 s = std::cbrt(std::abs(m.det3()));
             }
             Vec3 n = normalize(m.normal({0, 0, 1}));
@@ -1247,7 +1248,7 @@ class Converter {
                 }
                 if (length(p00 + p11 - p10 - p01) > 1e-9 * size)
                     unsupported("curved bilinear", st.loc,
-                                "a non-planar bilinear patch (approximated by two triangles)");
+                                "a non-planar bilinear patch", "approximated by two triangles");
                 std::vector<int> tri = {i00, i10, i11, i00, i11, i01};
                 triangles(p, st, state, m, P, tri, uv, N, instance_loc);
             }

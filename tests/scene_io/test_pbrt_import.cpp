@@ -126,7 +126,8 @@ TEST_CASE("pbrt import: unsupported input is reported once per kind with file an
     const PbrtImport got = importText(text);
     REQUIRE(got.warnings.size() == 5);
     CHECK(got.warnings[0].rfind("test.pbrt:2: LightSource \"goniometric\"", 0) == 0);
-    CHECK(got.warnings[1].rfind("test.pbrt:4: a partial sphere", 0) == 0);
+    CHECK(got.warnings[1] ==
+          "test.pbrt:4: a partial sphere (zmin/zmax/phimax) is not supported (drawn whole)");
     CHECK(got.warnings[2].rfind("test.pbrt:5: Shape \"sphere\": parameter \"wobble\"", 0) == 0);
     CHECK(got.warnings[3].rfind("test.pbrt:6: Shape \"cylinder\"", 0) == 0);
     CHECK(got.warnings[4].rfind("test.pbrt:7: MakeNamedMedium", 0) == 0);
