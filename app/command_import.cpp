@@ -35,9 +35,8 @@ void writePretty(std::ostream& out, const nlohmann::json& v, int indent) {
         }
         out << pad << "}";
     } else if (v.is_array() && !v.empty() &&
-               std::any_of(v.begin(), v.end(), [](const nlohmann::json& e) {
-                   return e.is_object() || e.is_array();
-               })) {
+               std::any_of(v.begin(), v.end(),
+                           [](const nlohmann::json& e) { return e.is_object() || e.is_array(); })) {
         out << "[\n";
         for (size_t i = 0; i < v.size(); ++i) {
             out << inner;

@@ -10,8 +10,8 @@ std::optional<nlohmann::json> pbrtNamedSpectrum(const std::string& name) {
     const std::string illum = "stdillum-";
     if (name.rfind(illum, 0) == 0) {
         const std::string cie = name.substr(illum.size());
-        for (const char* known : {"A", "D50", "D65", "F1", "F2", "F3", "F4", "F5", "F6", "F7",
-                                  "F8", "F9", "F10", "F11", "F12"})
+        for (const char* known : {"A", "D50", "D65", "F1", "F2", "F3", "F4", "F5", "F6", "F7", "F8",
+                                  "F9", "F10", "F11", "F12"})
             if (cie == known) return nlohmann::json(cie);
         return std::nullopt;
     }

@@ -18,20 +18,47 @@ namespace fs = std::filesystem;
 // without brackets, 'W' a bare word; 'P' a parameter list follows.
 const std::map<std::string, std::string>& grammar() {
     static const std::map<std::string, std::string> g = {
-        {"AttributeBegin", ""},    {"AttributeEnd", ""},      {"TransformBegin", ""},
-        {"TransformEnd", ""},      {"WorldBegin", ""},        {"WorldEnd", ""},
-        {"ObjectEnd", ""},         {"ReverseOrientation", ""}, {"Identity", ""},
-        {"Translate", "NNN"},      {"Scale", "NNN"},          {"Rotate", "NNNN"},
-        {"LookAt", "NNNNNNNNN"},   {"Transform", "M"},        {"ConcatTransform", "M"},
-        {"TransformTimes", "NN"},  {"ActiveTransform", "W"},  {"CoordinateSystem", "S"},
-        {"CoordSysTransform", "S"}, {"ObjectBegin", "S"},     {"ObjectInstance", "S"},
-        {"NamedMaterial", "S"},    {"Include", "S"},          {"Import", "S"},
-        {"ColorSpace", "S"},       {"MediumInterface", "S?"}, {"Shape", "SP"},
-        {"Material", "SP"},        {"Camera", "SP"},          {"Film", "SP"},
-        {"Sampler", "SP"},         {"Integrator", "SP"},      {"PixelFilter", "SP"},
-        {"Accelerator", "SP"},     {"LightSource", "SP"},     {"AreaLightSource", "SP"},
-        {"MakeNamedMaterial", "SP"}, {"MakeNamedMedium", "SP"}, {"Attribute", "SP"},
-        {"Texture", "SSSP"},       {"Option", "P"},
+        {"AttributeBegin", ""},
+        {"AttributeEnd", ""},
+        {"TransformBegin", ""},
+        {"TransformEnd", ""},
+        {"WorldBegin", ""},
+        {"WorldEnd", ""},
+        {"ObjectEnd", ""},
+        {"ReverseOrientation", ""},
+        {"Identity", ""},
+        {"Translate", "NNN"},
+        {"Scale", "NNN"},
+        {"Rotate", "NNNN"},
+        {"LookAt", "NNNNNNNNN"},
+        {"Transform", "M"},
+        {"ConcatTransform", "M"},
+        {"TransformTimes", "NN"},
+        {"ActiveTransform", "W"},
+        {"CoordinateSystem", "S"},
+        {"CoordSysTransform", "S"},
+        {"ObjectBegin", "S"},
+        {"ObjectInstance", "S"},
+        {"NamedMaterial", "S"},
+        {"Include", "S"},
+        {"Import", "S"},
+        {"ColorSpace", "S"},
+        {"MediumInterface", "S?"},
+        {"Shape", "SP"},
+        {"Material", "SP"},
+        {"Camera", "SP"},
+        {"Film", "SP"},
+        {"Sampler", "SP"},
+        {"Integrator", "SP"},
+        {"PixelFilter", "SP"},
+        {"Accelerator", "SP"},
+        {"LightSource", "SP"},
+        {"AreaLightSource", "SP"},
+        {"MakeNamedMaterial", "SP"},
+        {"MakeNamedMedium", "SP"},
+        {"Attribute", "SP"},
+        {"Texture", "SSSP"},
+        {"Option", "P"},
     };
     return g;
 }
@@ -39,10 +66,10 @@ const std::map<std::string, std::string>& grammar() {
 // Numbers per value of each parameter type (0: strings or bools).
 int typeSize(const std::string& type) {
     static const std::map<std::string, int> sizes = {
-        {"float", 1},   {"integer", 1}, {"point2", 2}, {"vector2", 2}, {"point3", 3},
-        {"vector3", 3}, {"normal3", 3}, {"point", 3},  {"vector", 3},  {"normal", 3},
-        {"rgb", 3},     {"blackbody", 1}, {"spectrum", 1}, {"string", 0}, {"texture", 0},
-        {"bool", 0}};
+        {"float", 1},    {"integer", 1}, {"point2", 2},  {"vector2", 2},
+        {"point3", 3},   {"vector3", 3}, {"normal3", 3}, {"point", 3},
+        {"vector", 3},   {"normal", 3},  {"rgb", 3},     {"blackbody", 1},
+        {"spectrum", 1}, {"string", 0},  {"texture", 0}, {"bool", 0}};
     auto it = sizes.find(type);
     return it == sizes.end() ? -1 : it->second;
 }
@@ -98,8 +125,9 @@ class Parser {
                     st.strings.push_back(tokens[i++].text);
                 } else if (a == 'N') {
                     if (i >= tokens.size() || tokens[i].kind != PbrtToken::Kind::Number)
-                        fail(i < tokens.size() ? &tokens[i].loc : &end_loc,
-                             st.keyword + " needs " + std::to_string(g->second.size()) + " numbers");
+                        fail(
+                            i < tokens.size() ? &tokens[i].loc : &end_loc,
+                            st.keyword + " needs " + std::to_string(g->second.size()) + " numbers");
                     st.numbers.push_back(tokens[i++].number);
                 } else if (a == 'M') {
                     const bool bracket =
@@ -139,11 +167,16 @@ class Parser {
 
     static std::string describe(const PbrtToken& t) {
         switch (t.kind) {
-            case PbrtToken::Kind::String: return "the string \"" + t.text + "\"";
-            case PbrtToken::Kind::Number: return "the number " + t.text;
-            case PbrtToken::Kind::OpenBracket: return "'['";
-            case PbrtToken::Kind::CloseBracket: return "']'";
-            default: return "\"" + t.text + "\"";
+            case PbrtToken::Kind::String:
+                return "the string \"" + t.text + "\"";
+            case PbrtToken::Kind::Number:
+                return "the number " + t.text;
+            case PbrtToken::Kind::OpenBracket:
+                return "'['";
+            case PbrtToken::Kind::CloseBracket:
+                return "']'";
+            default:
+                return "\"" + t.text + "\"";
         }
     }
 
@@ -155,7 +188,8 @@ class Parser {
         if (path.is_absolute()) return p;
         const fs::path here = (fs::path(dir.empty() ? "." : dir) / path).lexically_normal();
         if (fs::exists(here)) return here.string();
-        const fs::path main = (fs::path(main_dir.empty() ? "." : main_dir) / path).lexically_normal();
+        const fs::path main =
+            (fs::path(main_dir.empty() ? "." : main_dir) / path).lexically_normal();
         if (fs::exists(main)) return main.string();
         return here.string();
     }
@@ -163,14 +197,15 @@ class Parser {
     PbrtParam param(const std::vector<PbrtToken>& tokens, size_t& i, const PbrtLocation& end_loc) {
         const PbrtToken& decl = tokens[i];
         if (decl.kind != PbrtToken::Kind::String)
-            fail(&decl.loc, "expected a parameter declaration \"type name\", got " + describe(decl));
+            fail(&decl.loc,
+                 "expected a parameter declaration \"type name\", got " + describe(decl));
         std::istringstream words(decl.text);
         PbrtParam p;
         std::string extra;
         words >> p.type >> p.name >> extra;
         if (p.type.empty() || p.name.empty() || !extra.empty())
-            fail(&decl.loc, "malformed parameter declaration \"" + decl.text +
-                                "\" (expected \"type name\")");
+            fail(&decl.loc,
+                 "malformed parameter declaration \"" + decl.text + "\" (expected \"type name\")");
         if (p.type == "color") p.type = "rgb";  // pbrt-v3's name, still accepted by pbrt-v4
         if (p.type == "normal3") p.type = "normal";
         if (p.type == "point3") p.type = "point";
@@ -194,10 +229,11 @@ class Parser {
             if (i >= tokens.size())
                 fail(&open, "unterminated '[' in the values of \"" + p.name + "\"");
             ++i;
-        } else if (i < tokens.size() && (tokens[i].kind == PbrtToken::Kind::Number ||
-                                         tokens[i].kind == PbrtToken::Kind::String ||
-                                         (tokens[i].kind == PbrtToken::Kind::Word &&
-                                          (tokens[i].text == "true" || tokens[i].text == "false")))) {
+        } else if (i < tokens.size() &&
+                   (tokens[i].kind == PbrtToken::Kind::Number ||
+                    tokens[i].kind == PbrtToken::Kind::String ||
+                    (tokens[i].kind == PbrtToken::Kind::Word &&
+                     (tokens[i].text == "true" || tokens[i].text == "false")))) {
             values.push_back(&tokens[i++]);
         } else {
             fail(i < tokens.size() ? &tokens[i].loc : &end_loc,
@@ -205,8 +241,7 @@ class Parser {
         }
         for (const PbrtToken* v : values) {
             if (p.type == "bool") {
-                if (v->kind == PbrtToken::Kind::Number ||
-                    (v->text != "true" && v->text != "false"))
+                if (v->kind == PbrtToken::Kind::Number || (v->text != "true" && v->text != "false"))
                     fail(&v->loc, "bool parameter \"" + p.name + "\" takes true or false, got " +
                                       describe(*v));
                 p.bools.push_back(v->text == "true");

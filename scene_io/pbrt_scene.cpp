@@ -154,7 +154,8 @@ class Converter {
         if (options_.strict)
             throw InputError(loc.str() + ": " + what + " is not supported (--strict)");
         if (reported_.insert(kind).second)
-            out_.warnings.push_back(loc.str() + ": " + what + " is not supported (" + outcome + ")");
+            out_.warnings.push_back(loc.str() + ": " + what + " is not supported (" + outcome +
+                                    ")");
     }
 
   private:
@@ -220,8 +221,9 @@ class Converter {
         } else if (k == "LookAt") {
             PbrtMatrix m;
             if (!PbrtMatrix::lookAt({n[0], n[1], n[2]}, {n[3], n[4], n[5]}, {n[6], n[7], n[8]}, &m))
-                fail(st.loc, "LookAt: the eye and the target coincide, or up is parallel to the "
-                             "view direction");
+                fail(st.loc,
+                     "LookAt: the eye and the target coincide, or up is parallel to the "
+                     "view direction");
             gs_.ctm = gs_.ctm * m;
         } else if (k == "Transform") {
             gs_.ctm = PbrtMatrix::fromColumnMajor(n.data());
@@ -232,8 +234,8 @@ class Converter {
         } else if (k == "CoordSysTransform") {
             auto it = coordinate_systems_.find(st.strings[0]);
             if (it == coordinate_systems_.end())
-                fail(st.loc, "CoordSysTransform: no coordinate system named \"" + st.strings[0] +
-                                 "\"");
+                fail(st.loc,
+                     "CoordSysTransform: no coordinate system named \"" + st.strings[0] + "\"");
             gs_.ctm = it->second;
         } else if (k == "ReverseOrientation") {
             gs_.reverse_orientation = !gs_.reverse_orientation;
@@ -247,7 +249,8 @@ class Converter {
             unsupported(k, st.loc, k + " (motion blur)");
         } else if (k == "ColorSpace") {
             if (st.strings[0] != "srgb")
-                unsupported("ColorSpace", st.loc, "ColorSpace \"" + st.strings[0] + "\" (only srgb)");
+                unsupported("ColorSpace", st.loc,
+                            "ColorSpace \"" + st.strings[0] + "\" (only srgb)");
         } else if (k == "Option") {
             unsupported("Option", st.loc, "Option");
         } else if (k == "MakeNamedMedium" || k == "MediumInterface") {
@@ -462,12 +465,13 @@ class Converter {
     void integrator(const PbrtStatement& st) {
         const std::string& type = st.strings[0];
         Params p(*this, st, nullptr, "Integrator \"" + type + "\"");
-        static const std::set<std::string> unbiased = {"path", "volpath", "bdpt", "mlt",
+        static const std::set<std::string> unbiased = {"path", "volpath",   "bdpt",      "mlt",
                                                        "sppm", "lightpath", "simplepath"};
         if (!unbiased.count(type)) {
             unsupported("Integrator", st.loc,
-                        "Integrator \"" + type + "\" (Candela traces paths: light transport "
-                        "integrators only)");
+                        "Integrator \"" + type +
+                            "\" (Candela traces paths: light transport "
+                            "integrators only)");
             return;
         }
         out_.scene["render"]["max_depth"] = num(p.getInt("maxdepth", 5));
@@ -491,8 +495,9 @@ class Converter {
     std::string relativePath(const std::string& resolved) const {
         std::error_code ec;
         const fs::path base = fs::absolute(base_dir_.empty() ? "." : base_dir_, ec);
-        const fs::path rel = fs::absolute(resolved, ec).lexically_normal().lexically_relative(
-            base.lexically_normal());
+        const fs::path rel = fs::absolute(resolved, ec)
+                                 .lexically_normal()
+                                 .lexically_relative(base.lexically_normal());
         if (rel.empty()) return fs::absolute(resolved, ec).string();
         return rel.string();
     }
@@ -620,7 +625,8 @@ class Converter {
         if (p->type != "texture") return spectrum(*p, kind, params.what());
         const std::string& tex = params.one(*p).strings[0];
         auto it = textures_.find(tex);
-        if (it == textures_.end()) fail(p->loc, params.what() + ": no texture named \"" + tex + "\"");
+        if (it == textures_.end())
+            fail(p->loc, params.what() + ": no texture named \"" + tex + "\"");
         if (it->second.is_float)
             fail(p->loc, params.what() + ": \"" + name + "\" needs a spectrum texture, \"" + tex +
                              "\" is a float texture");
@@ -639,8 +645,8 @@ class Converter {
         const std::string& cls = st.strings[2];
         Params p(*this, st, attributes("texture"), "Texture \"" + name + "\"");
         if (type != "spectrum" && type != "float" && type != "color")
-            fail(st.loc, "Texture \"" + name + "\": type must be \"spectrum\" or \"float\", got \"" +
-                             type + "\"");
+            fail(st.loc, "Texture \"" + name +
+                             "\": type must be \"spectrum\" or \"float\", got \"" + type + "\"");
         TextureValue tv;
         tv.is_float = type == "float";
         if (tv.is_float) {
@@ -655,13 +661,13 @@ class Converter {
             try {
                 readImageFile(path);
             } catch (const std::exception& e) {
-                fail(st.loc, "Texture \"" + name + "\": cannot read image \"" + file + "\": " +
-                                 e.what());
+                fail(st.loc,
+                     "Texture \"" + name + "\": cannot read image \"" + file + "\": " + e.what());
             }
             std::string ext = fs::path(file).extension().string();
             std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-            const bool eight_bit = ext == ".png" || ext == ".jpg" || ext == ".jpeg" ||
-                                   ext == ".tga" || ext == ".bmp";
+            const bool eight_bit =
+                ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tga" || ext == ".bmp";
             std::string encoding = p.getString("encoding", eight_bit ? "sRGB" : "linear");
             if (encoding != "sRGB" && encoding != "linear") {
                 unsupported("texture encoding", st.loc,
@@ -670,9 +676,11 @@ class Converter {
             }
             if (p.getFloat("scale", 1) != 1)
                 unsupported("texture scale", st.loc, "imagemap \"scale\" other than 1");
-            if (p.getBool("invert", false)) unsupported("texture invert", st.loc, "imagemap invert");
+            if (p.getBool("invert", false))
+                unsupported("texture invert", st.loc, "imagemap invert");
             const std::string wrap = p.getString("wrap", "repeat");
-            if (wrap != "repeat") unsupported("texture wrap", st.loc, "imagemap wrap other than repeat");
+            if (wrap != "repeat")
+                unsupported("texture wrap", st.loc, "imagemap wrap other than repeat");
             p.getString("filter", "bilinear");
             p.getFloat("maxanisotropy", 8);
             if (p.find("mapping") && p.getString("mapping", "uv") != "uv")
@@ -734,8 +742,8 @@ class Converter {
         const double au = remap ? std::sqrt(ru) : ru, av = remap ? std::sqrt(rv) : rv;
         if (au == 0 && av == 0) return std::nullopt;
         if (au > 1 || av > 1) {
-            unsupported("roughness > 1", p.statement().loc,
-                        p.what() + ": a GGX alpha above 1", "clamped to 1");
+            unsupported("roughness > 1", p.statement().loc, p.what() + ": a GGX alpha above 1",
+                        "clamped to 1");
         }
         const double cu = std::min(au, 1.0), cv = std::min(av, 1.0);
         if (cu == cv || isotropic_only) {
@@ -771,7 +779,8 @@ class Converter {
         if (p.find("normalmap")) unsupported("normalmap", st.loc, what + ": normalmap");
         if (type == "diffuse") {
             m = {{"type", "diffuse"},
-                 {"albedo", spectrumOrTexture(p, "reflectance", SpectrumKind::Albedo).value_or(num(0.5))}};
+                 {"albedo",
+                  spectrumOrTexture(p, "reflectance", SpectrumKind::Albedo).value_or(num(0.5))}};
         } else if (type == "conductor") {
             m = {{"type", "conductor"}};
             const PbrtParam* refl = p.find("reflectance");
@@ -779,17 +788,22 @@ class Converter {
                 fail(st.loc, what + ": give either reflectance or eta and k");
             if (refl) {
                 // pbrt-v4: eta = 1, k = 2 sqrt(r) / sqrt(1 - r), r clamped to [0, 0.9999].
-                const PbrtParam* r = p.findTyped("reflectance", {"float", "rgb", "spectrum", "texture"});
+                const PbrtParam* r =
+                    p.findTyped("reflectance", {"float", "rgb", "spectrum", "texture"});
                 if (r->type == "texture") {
                     unsupported("conductor reflectance texture", r->loc,
                                 what + ": a reflectance texture on a conductor");
                 } else {
                     const json rj = spectrum(*r, SpectrumKind::Albedo, what);
                     std::optional<Spectrum> rs;
-                    if (rj.is_number()) rs = Spectrum::constant(rj.get<double>());
-                    else if (rj.contains("rgb")) rs = rgbToReflectance(rj["rgb"][0], rj["rgb"][1], rj["rgb"][2]);
-                    else rs = Spectrum::piecewiseLinear(rj["nm"].get<std::vector<double>>(),
-                                                        rj["values"].get<std::vector<double>>(), "reflectance");
+                    if (rj.is_number())
+                        rs = Spectrum::constant(rj.get<double>());
+                    else if (rj.contains("rgb"))
+                        rs = rgbToReflectance(rj["rgb"][0], rj["rgb"][1], rj["rgb"][2]);
+                    else
+                        rs = Spectrum::piecewiseLinear(rj["nm"].get<std::vector<double>>(),
+                                                       rj["values"].get<std::vector<double>>(),
+                                                       "reflectance");
                     json nm = json::array(), kv = json::array();
                     for (int l = 360; l <= 830; l += 5) {
                         const double c = std::clamp((*rs)(l), 0.0, 0.9999);
@@ -822,7 +836,8 @@ class Converter {
             m = {{"type", "thin_dielectric"}, {"ior", eta(p, 1.5)}, {"thickness_mm", 1}};
         } else if (type == "coateddiffuse") {
             m = {{"type", "coated_diffuse"},
-                 {"albedo", spectrumOrTexture(p, "reflectance", SpectrumKind::Albedo).value_or(num(0.5))},
+                 {"albedo",
+                  spectrumOrTexture(p, "reflectance", SpectrumKind::Albedo).value_or(num(0.5))},
                  {"ior", eta(p, 1.5)}};
             if (m["ior"].is_object())
                 unsupported("coating dispersion", st.loc, what + ": a spectral coating eta");
@@ -835,8 +850,8 @@ class Converter {
             p.getInt("nsamples", 1);
             p.findTyped("g", {"float"});
         } else {
-            unsupported("material " + type, st.loc,
-                        "Material \"" + type + "\"", "replaced by a diffuse of its reflectance or 0.5");
+            unsupported("material " + type, st.loc, "Material \"" + type + "\"",
+                        "replaced by a diffuse of its reflectance or 0.5");
             json albedo = num(0.5);
             const PbrtParam* r = p.find("reflectance");
             if (r && r->type != "texture") {
@@ -864,7 +879,8 @@ class Converter {
     void materialStatement(const PbrtStatement& st) {
         auto m = material(st, st.strings[0], "Material \"" + st.strings[0] + "\"");
         gs_.interface_material = !m;
-        gs_.material = m ? addMaterial("material_" + std::to_string(++anonymous_materials_), *m, st) : "";
+        gs_.material =
+            m ? addMaterial("material_" + std::to_string(++anonymous_materials_), *m, st) : "";
     }
 
     void makeNamedMaterial(const PbrtStatement& st) {
@@ -914,12 +930,15 @@ class Converter {
             const double power = p.getFloat("power", -1);
             const Vec3 from = p.getPoint("from").value_or(Vec3(0, 0, 0));
             const double cd = scale * f * (power > 0 ? power / (4 * kPiValue) : 1.0);
-            l = {{"type", "point"}, {"position", vec(gs_.ctm.point(from))}, {"spectrum", s},
+            l = {{"type", "point"},
+                 {"position", vec(gs_.ctm.point(from))},
+                 {"spectrum", s},
                  {"intensity", {{"value", num(cd)}, {"unit", "cd"}}}};
         } else if (type == "spot") {
             json s = lightSpectrum(p, "I", &f);
             const double power = p.getFloat("power", -1);
-            const double cone = p.getFloat("coneangle", 30), delta = p.getFloat("conedeltaangle", 5);
+            const double cone = p.getFloat("coneangle", 30),
+                         delta = p.getFloat("conedeltaangle", 5);
             const Vec3 from = p.getPoint("from").value_or(Vec3(0, 0, 0));
             const Vec3 to = p.getPoint("to").value_or(Vec3(0, 0, 1));
             if (length(to - from) == 0) fail(st.loc, p.what() + ": from and to coincide");
@@ -946,8 +965,9 @@ class Converter {
                  {"irradiance", {{"value", num(scale * f * (e > 0 ? e : 1.0))}, {"unit", "lx"}}}};
         } else if (type == "infinite") {
             if (p.find("filename") && !p.getString("filename", "").empty()) {
-                unsupported("image infinite", st.loc,
-                            "LightSource \"infinite\" with an image (no environment maps in Candela)");
+                unsupported(
+                    "image infinite", st.loc,
+                    "LightSource \"infinite\" with an image (no environment maps in Candela)");
                 return;
             }
             if (p.find("portal")) unsupported("portal", st.loc, "infinite light portal");
@@ -980,7 +1000,8 @@ class Converter {
         const double power = p.getFloat("power", -1);
         if (p.find("filename")) unsupported("emission image", st.loc, "an area light image");
         double nits = scale * f;
-        if (power > 0 && std::isfinite(area_m2)) nits *= power / ((two_sided ? 2 : 1) * area_m2 * kPiValue);
+        if (power > 0 && std::isfinite(area_m2))
+            nits *= power / ((two_sided ? 2 : 1) * area_m2 * kPiValue);
         p.finish();
         json e = {{"spectrum", s}, {"radiance", {{"value", num(nits)}, {"unit", "cd/m2"}}}};
         if (two_sided) e["two_sided"] = true;
@@ -1044,8 +1065,8 @@ class Converter {
             fail(p.statement().loc, p.what() + ": needs \"integer indices\"");
         }
         if (q->numbers.empty() || q->numbers.size() % per)
-            fail(q->loc, p.what() + ": \"indices\" needs a multiple of " + std::to_string(per) +
-                             " values");
+            fail(q->loc,
+                 p.what() + ": \"indices\" needs a multiple of " + std::to_string(per) + " values");
         for (double d : q->numbers) {
             if (d < 0 || d >= static_cast<double>(vertex_count))
                 fail(q->loc, p.what() + ": index " + num(d).dump() + " is out of range (" +
@@ -1062,8 +1083,12 @@ class Converter {
         const Vec3 n = cross(eu, ev);
         if (!(length(n) > 0)) return std::nullopt;
         if (dot(n, want_normal) >= 0)
-            return json{{"type", "rectangle"}, {"origin", vec(o)}, {"edge_u", vec(eu)}, {"edge_v", vec(ev)}};
-        return json{{"type", "rectangle"}, {"origin", vec(o)}, {"edge_u", vec(ev)}, {"edge_v", vec(eu)}};
+            return json{{"type", "rectangle"},
+                        {"origin", vec(o)},
+                        {"edge_u", vec(eu)},
+                        {"edge_v", vec(ev)}};
+        return json{
+            {"type", "rectangle"}, {"origin", vec(o)}, {"edge_u", vec(ev)}, {"edge_v", vec(eu)}};
     }
 
     void triangles(Params& p, const PbrtStatement& st, const GraphicsState& g, const PbrtMatrix& m,
@@ -1148,7 +1173,8 @@ class Converter {
             equal_areas = equal_areas && std::abs(areas[t] - areas[0]) <= 1e-9 * areas[0];
         const bool per_triangle = g.area_light && hasPower(*g.area_light) && !equal_areas;
         if (per_triangle) {
-            for (size_t t = 0; t < ntri; ++t) addShape(meshJson({t}), g, st, areas[t], instance_loc);
+            for (size_t t = 0; t < ntri; ++t)
+                addShape(meshJson({t}), g, st, areas[t], instance_loc);
             return;
         }
         std::vector<size_t> all(ntri);
@@ -1176,8 +1202,9 @@ class Converter {
         GraphicsState state = g;
         if (!allow_light) state.area_light.reset();
         if (state.interface_material) {
-            unsupported("interface", st.loc, "a shape with the \"interface\" material (a medium "
-                                             "boundary; no surface)");
+            unsupported("interface", st.loc,
+                        "a shape with the \"interface\" material (a medium "
+                        "boundary; no surface)");
             return;
         }
         if (p.find("alpha")) unsupported("alpha", st.loc, p.what() + ": alpha (cut-outs)");
@@ -1185,15 +1212,18 @@ class Converter {
             const double r = p.getFloat("radius", 1);
             if (p.getFloat("zmin", -r) != -r || p.getFloat("zmax", r) != r ||
                 p.getFloat("phimax", 360) != 360)
-                unsupported("partial sphere", st.loc, "a partial sphere (zmin/zmax/phimax)", "drawn whole");
+                unsupported("partial sphere", st.loc, "a partial sphere (zmin/zmax/phimax)",
+                            "drawn whole");
             auto s = uniformScale(m);
             if (!s) {
                 unsupported("sphere transform", st.loc,
-                            "a sphere under a non-uniform scale or shear", "drawn with the mean scale");
+                            "a sphere under a non-uniform scale or shear",
+                            "drawn with the mean scale");
                 s = std::cbrt(std::abs(m.det3()));
             }
             const double radius = r * *s;
-            json j = {{"type", "sphere"}, {"center", vec(m.point({0, 0, 0}))}, {"radius", num(radius)}};
+            json j = {
+                {"type", "sphere"}, {"center", vec(m.point({0, 0, 0}))}, {"radius", num(radius)}};
             if (state.reverse_orientation) j["inside"] = true;
             p.finish();
             addShape(j, state, st, 4 * kPiValue * radius * radius, instance_loc);
@@ -1203,14 +1233,16 @@ class Converter {
                 unsupported("partial disk", st.loc, "an annulus or partial disk", "drawn whole");
             auto s = uniformScale(m);
             if (!s) {
-                unsupported("disk transform", st.loc,
-                            "a disk under a non-uniform scale or shear", "drawn with the mean scale");
+                unsupported("disk transform", st.loc, "a disk under a non-uniform scale or shear",
+                            "drawn with the mean scale");
                 s = std::cbrt(std::abs(m.det3()));
             }
             Vec3 n = normalize(m.normal({0, 0, 1}));
             if (state.reverse_orientation) n = -n;
             const double radius = r * *s;
-            json j = {{"type", "disk"}, {"center", vec(m.point({0, 0, h}))}, {"normal", vec(n)},
+            json j = {{"type", "disk"},
+                      {"center", vec(m.point({0, 0, h}))},
+                      {"normal", vec(n)},
                       {"radius", num(radius)}};
             p.finish();
             addShape(j, state, st, kPiValue * radius * radius, instance_loc);
@@ -1222,7 +1254,8 @@ class Converter {
             if (p.find("S")) unsupported("tangents", st.loc, p.what() + ": tangents S");
             p.findTyped("faceIndices", {"integer"});
             p.finish();
-            triangles(p, st, state, m, std::move(P), std::move(idx), uv, std::move(N), instance_loc);
+            triangles(p, st, state, m, std::move(P), std::move(idx), uv, std::move(N),
+                      instance_loc);
         } else if (type == "bilinearmesh") {
             std::vector<Vec3> P = points(p, "P", true);
             std::vector<int> idx = indices(p, P.size(), 4, true);
@@ -1247,8 +1280,8 @@ class Converter {
                     }
                 }
                 if (length(p00 + p11 - p10 - p01) > 1e-9 * size)
-                    unsupported("curved bilinear", st.loc,
-                                "a non-planar bilinear patch", "approximated by two triangles");
+                    unsupported("curved bilinear", st.loc, "a non-planar bilinear patch",
+                                "approximated by two triangles");
                 std::vector<int> tri = {i00, i10, i11, i00, i11, i01};
                 triangles(p, st, state, m, P, tri, uv, N, instance_loc);
             }
@@ -1272,7 +1305,9 @@ class Converter {
             json matrix = json::array();
             for (int r = 0; r < 4; ++r)
                 for (int c = 0; c < 4; ++c) matrix.push_back(num(m.m[r][c]));
-            json j = {{"type", "mesh"}, {"file", relativePath(path)}, {"transform", {{"matrix", matrix}}}};
+            json j = {{"type", "mesh"},
+                      {"file", relativePath(path)},
+                      {"transform", {{"matrix", matrix}}}};
             addShape(j, state, st, std::nan(""), instance_loc);
         } else {
             unsupported("shape " + type, st.loc, "Shape \"" + type + "\"");

@@ -46,7 +46,7 @@ struct PbrtImportOptions {
 };
 
 struct PbrtImport {
-    nlohmann::json scene;                              // "format": "candela/1"
+    nlohmann::json scene;                             // "format": "candela/1"
     std::map<std::string, JsonSourceLine> locations;  // JSON pointer -> pbrt statement
     std::vector<std::string> warnings;                // "<file>:<line>: ... (skipped)"
     std::string source;                               // the main pbrt file

@@ -25,29 +25,48 @@ std::vector<PbrtToken> tokenizePbrt(const std::string& text, const std::string& 
         } else if (c == '#') {
             while (i < n && text[i] != '\n') ++i;
         } else if (c == '[' || c == ']') {
-            tokens.push_back({c == '[' ? PbrtToken::Kind::OpenBracket : PbrtToken::Kind::CloseBracket,
-                              std::string(1, c), 0, loc});
+            tokens.push_back(
+                {c == '[' ? PbrtToken::Kind::OpenBracket : PbrtToken::Kind::CloseBracket,
+                 std::string(1, c), 0, loc});
             ++i;
         } else if (c == '"') {
             PbrtToken t{PbrtToken::Kind::String, "", 0, loc};
             ++i;
             for (;;) {
-                if (i >= n || text[i] == '\n') fail("unterminated string (a string ends on its line)");
+                if (i >= n || text[i] == '\n')
+                    fail("unterminated string (a string ends on its line)");
                 char d = text[i++];
                 if (d == '"') break;
                 if (d == '\\') {
                     if (i >= n) fail("unterminated string");
                     const char e = text[i++];
                     switch (e) {
-                        case 'n': d = '\n'; break;
-                        case 't': d = '\t'; break;
-                        case 'b': d = '\b'; break;
-                        case 'f': d = '\f'; break;
-                        case 'r': d = '\r'; break;
-                        case '\\': d = '\\'; break;
-                        case '\'': d = '\''; break;
-                        case '"': d = '"'; break;
-                        default: fail(std::string("unknown escape sequence \\") + e + " in a string");
+                        case 'n':
+                            d = '\n';
+                            break;
+                        case 't':
+                            d = '\t';
+                            break;
+                        case 'b':
+                            d = '\b';
+                            break;
+                        case 'f':
+                            d = '\f';
+                            break;
+                        case 'r':
+                            d = '\r';
+                            break;
+                        case '\\':
+                            d = '\\';
+                            break;
+                        case '\'':
+                            d = '\'';
+                            break;
+                        case '"':
+                            d = '"';
+                            break;
+                        default:
+                            fail(std::string("unknown escape sequence \\") + e + " in a string");
                     }
                 }
                 t.text += d;
@@ -71,7 +90,8 @@ std::vector<PbrtToken> tokenizePbrt(const std::string& text, const std::string& 
             } else {
                 for (char w : word)
                     if (!std::isalnum(static_cast<unsigned char>(w)) && w != '_')
-                        fail("unexpected character '" + std::string(1, w) + "' in \"" + word + "\"");
+                        fail("unexpected character '" + std::string(1, w) + "' in \"" + word +
+                             "\"");
                 tokens.push_back({PbrtToken::Kind::Word, word, 0, loc});
             }
         }

@@ -15,7 +15,9 @@ struct PbrtLocation {
     std::shared_ptr<const std::string> file;  // shared by every token of the file
     int line = 0;
 
-    std::string str() const { return (file ? *file : std::string("?")) + ":" + std::to_string(line); }
+    std::string str() const {
+        return (file ? *file : std::string("?")) + ":" + std::to_string(line);
+    }
 };
 
 struct PbrtToken {

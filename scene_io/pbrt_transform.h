@@ -11,7 +11,8 @@
 namespace candela {
 
 struct PbrtMatrix {
-    std::array<std::array<double, 4>, 4> m{{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}};
+    std::array<std::array<double, 4>, 4> m{
+        {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}};
 
     PbrtMatrix operator*(const PbrtMatrix& b) const {
         PbrtMatrix r;
@@ -50,7 +51,8 @@ struct PbrtMatrix {
         const double c22 = a[0][0] * a[1][1] - a[0][1] * a[1][0];
         const double s = det3() < 0 ? -1.0 : 1.0;
         return Vec3(c00 * n.x + c01 * n.y + c02 * n.z, c10 * n.x + c11 * n.y + c12 * n.z,
-                    c20 * n.x + c21 * n.y + c22 * n.z) * s;
+                    c20 * n.x + c21 * n.y + c22 * n.z) *
+               s;
     }
     double det3() const {
         const auto& a = m;
@@ -98,7 +100,8 @@ struct PbrtMatrix {
         r.m[2][2] = s.z;
         return r;
     }
-    // pbrt-v4 Rotate(theta, axis): right-handed rotation by theta degrees about the normalised axis.
+    // pbrt-v4 Rotate(theta, axis): right-handed rotation by theta degrees about the normalised
+    // axis.
     static PbrtMatrix rotate(double theta_deg, const Vec3& axis_in) {
         const Vec3 a = normalize(axis_in);
         const double t = theta_deg * M_PI / 180.0;

@@ -113,8 +113,7 @@ TEST_CASE("pbrt import: each hand-written scene becomes the JSON written by hand
     }
 }
 
-TEST_CASE("pbrt import: unsupported input is reported once per kind with file and line",
-          "[pbrt]") {
+TEST_CASE("pbrt import: unsupported input is reported once per kind with file and line", "[pbrt]") {
     const std::string text =
         "WorldBegin\n"
         "LightSource \"goniometric\" \"string filename\" \"x.exr\"\n"
@@ -172,8 +171,8 @@ TEST_CASE("pbrt import: named spectra, RGB uplifts and the conductor's reflectan
     SECTION("RGB illuminant: 2 m S(rgb / 2m) x D65, normalised by D65's photometric integral") {
         // rgb (1, 1, 1): m = 1, S(0.5, 0.5, 0.5) = 0.5 exactly (a grey), so the spectrum is D65
         // itself and the luminance factor 1: L = scale = 3 cd/m2.
-        const PbrtImport got =
-            importText("WorldBegin\nLightSource \"infinite\" \"rgb L\" [1 1 1] \"float scale\" 3\n");
+        const PbrtImport got = importText(
+            "WorldBegin\nLightSource \"infinite\" \"rgb L\" [1 1 1] \"float scale\" 3\n");
         const json& l = got.scene["lights"][0];
         CHECK(l["radiance"]["value"].get<double>() == Approx(3.0).epsilon(1e-9));
         const Spectrum d65 = namedSpectrum("D65");
@@ -183,8 +182,10 @@ TEST_CASE("pbrt import: named spectra, RGB uplifts and the conductor's reflectan
             CHECK(v[i].get<double>() == Approx(d65(nm[i].get<double>())).epsilon(1e-9));
         // rgb (2, 0, 0) (a red of twice the luminance of rgb (1, 0, 0)): factor = 2 x that of
         // (1, 0, 0); both below 1 since red carries less luminance than white.
-        const PbrtImport red1 = importText("WorldBegin\nLightSource \"infinite\" \"rgb L\" [1 0 0]\n");
-        const PbrtImport red2 = importText("WorldBegin\nLightSource \"infinite\" \"rgb L\" [2 0 0]\n");
+        const PbrtImport red1 =
+            importText("WorldBegin\nLightSource \"infinite\" \"rgb L\" [1 0 0]\n");
+        const PbrtImport red2 =
+            importText("WorldBegin\nLightSource \"infinite\" \"rgb L\" [2 0 0]\n");
         const double f1 = red1.scene["lights"][0]["radiance"]["value"];
         const double f2 = red2.scene["lights"][0]["radiance"]["value"];
         CHECK(f2 == Approx(2 * f1).epsilon(1e-9));
@@ -198,8 +199,7 @@ TEST_CASE("pbrt import: loader errors on the converted scene name the pbrt file 
           "[pbrt]") {
     // A negative radius passes the converter; the JSON loader rejects it and cites line 3.
     const PbrtImport got = importText("WorldBegin\n\nShape \"sphere\" \"float radius\" -1\n");
-    const std::string e =
-        errorOf([&] { loadSceneFromDocument(got.document(), kDir.string()); });
+    const std::string e = errorOf([&] { loadSceneFromDocument(got.document(), kDir.string()); });
     CHECK(e.rfind("test.pbrt:3: shapes[0]", 0) == 0);
     CHECK(e.find("radius") != std::string::npos);
     // A value from an included file names that file.
@@ -272,8 +272,8 @@ TEST_CASE("pbrt import: import -> JSON -> load is the scene loading the .pbrt bu
         CHECK(direct.spectral.max_nm == back.spectral.max_nm);
         REQUIRE(direct.camera.has_value() == back.camera.has_value());
         // The same scene renders to the same pixels (same seed), bit for bit.
-        const CameraSpec c = direct.camera ? *direct.camera
-                                           : CameraSpec{{0, 3, 6}, {0, 0, 0}, {0, 1, 0}, 60, 8, 6};
+        const CameraSpec c =
+            direct.camera ? *direct.camera : CameraSpec{{0, 3, 6}, {0, 0, 0}, {0, 1, 0}, 60, 8, 6};
         const PerspectiveCamera camera(c.from, c.to, c.up, c.fov_deg, 8, 6);
         const SpectralEstimator estimator(360, 830, 47);
         Film fa(8, 6, estimator), fb(8, 6, estimator);
@@ -304,9 +304,13 @@ TEST_CASE("pbrt import: fuzzed scenes never crash, and every failure names a fil
             const size_t b = rng() % text.size();
             const size_t len = 1 + rng() % 12;
             switch (rng() % 5) {
-                case 0: text.erase(a, len); break;                              // delete
-                case 1: text.insert(a, text.substr(b, len)); break;              // duplicate
-                case 2: {                                                        // swap
+                case 0:
+                    text.erase(a, len);
+                    break;  // delete
+                case 1:
+                    text.insert(a, text.substr(b, len));
+                    break;  // duplicate
+                case 2: {   // swap
                     const std::string x = text.substr(a, len), y = text.substr(b, len);
                     if (a + len <= b || b + len <= a) {
                         text.replace(std::max(a, b), len, a > b ? x : y);
@@ -314,8 +318,12 @@ TEST_CASE("pbrt import: fuzzed scenes never crash, and every failure names a fil
                     }
                     break;
                 }
-                case 3: text[a] = static_cast<char>(text[a] ^ (1 << (rng() % 8))); break;  // flip
-                default: text.resize(a); break;                                 // truncate
+                case 3:
+                    text[a] = static_cast<char>(text[a] ^ (1 << (rng() % 8)));
+                    break;  // flip
+                default:
+                    text.resize(a);
+                    break;  // truncate
             }
         }
         try {

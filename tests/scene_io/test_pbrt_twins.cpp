@@ -118,7 +118,8 @@ TEST_CASE("pbrt twin: a closed diffuse box of emitters (power per triangle) is a
     // 2 pi / (2 pi) = 1 (cd/m2 in Candela's reading). In a closed box of albedo rho = 0.5 the
     // radiance everywhere is L_e (1 + rho + rho^2 + ... + rho^maxdepth) = 2 L_e for maxdepth 60
     // (to 1e-18): mean luminance 2 cd/m2.
-    const std::string quad = "Shape \"trianglemesh\" \"integer indices\" [0 1 2 0 2 3] \"point3 P\" ";
+    const std::string quad =
+        "Shape \"trianglemesh\" \"integer indices\" [0 1 2 0 2 3] \"point3 P\" ";
     const std::string text =
         "LookAt 0 0 0  0 0 1  0 1 0\nCamera \"perspective\" \"float fov\" 60\n"
         "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\n"
