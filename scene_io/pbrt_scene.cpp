@@ -142,6 +142,11 @@ class Converter {
         s["materials"] = json::object();
         s["shapes"] = json::array();
         s["lights"] = json::array();
+        // The PNG shows what pbrt-v4's own picture shows: its film value 1 (= 1 cd/m2 here) as
+        // white, i.e. Candela's relative Y = 1 (683.002 x 106.857 cd/m2) 16.155 EV down.
+        s["outputs"] = {{"exr", stem_ + ".exr"},
+                        {"png", stem_ + ".png"},
+                        {"png_exposure_EV", std::log2(683.002 * 106.856895)}};
         for (const auto& st : statements) statement(st);
         finishCamera();
         if (s["lights"].empty()) s.erase("lights");
@@ -435,9 +440,7 @@ class Converter {
             if (!(buckets >= 1)) fail(st.loc, "Film: nbuckets must be at least 1");
             out_.scene["spectral"] = {{"min_nm", num(lo)}, {"max_nm", num(hi)}};
             at("/spectral", st.loc);
-            out_.scene["outputs"] = {{"exr", stem_ + ".exr"},
-                                     {"png", stem_ + ".png"},
-                                     {"spectral_bin_nm", num((hi - lo) / buckets)}};
+            out_.scene["outputs"]["spectral_bin_nm"] = num((hi - lo) / buckets);
             at("/outputs", st.loc);
         }
         p.finish();
