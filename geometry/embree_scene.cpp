@@ -330,18 +330,27 @@ void EmbreeScene::commit() {
 unsigned EmbreeScene::size() const { return static_cast<unsigned>(impl_->shapes.size()); }
 const Shape& EmbreeScene::shape(unsigned id) const { return *impl_->shapes.at(id); }
 
+namespace {
+
+// The closest hit of `ray` in `scene` (false: none).
+bool closestHit(RTCScene scene, const Ray& ray, RTCRayHit* rh) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rh->ray = toEmbree(ray);
+    rh->hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh->hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh->hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &context, rh);
+    return rh->hit.geomID != RTC_INVALID_GEOMETRY_ID;
+}
+
+}  // namespace
+
 bool EmbreeScene::intersectDistance(const Ray& ray, double* t, unsigned* shape_id,
                                     unsigned* prim_id) const {
     if (!impl_->committed) throw std::logic_error("EmbreeScene: intersect before commit()");
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
     RTCRayHit rh;
-    rh.ray = toEmbree(ray);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(impl_->scene, &context, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    if (!closestHit(impl_->scene, ray, &rh)) return false;
     *t = rh.ray.tfar;
     *shape_id = rh.hit.geomID;
     if (prim_id) *prim_id = rh.hit.primID;
@@ -350,15 +359,8 @@ bool EmbreeScene::intersectDistance(const Ray& ray, double* t, unsigned* shape_i
 
 bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
     if (!impl_->committed) throw std::logic_error("EmbreeScene: intersect before commit()");
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
     RTCRayHit rh;
-    rh.ray = toEmbree(ray);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(impl_->scene, &context, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    if (!closestHit(impl_->scene, ray, &rh)) return false;
     const double t_float = rh.ray.tfar;
     const unsigned id = rh.hit.geomID, prim = rh.hit.primID;
     const Shape& shape = *impl_->shapes[id];

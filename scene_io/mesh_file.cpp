@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -220,13 +221,25 @@ void gltfEmissiveStrength(const std::string& path, bool binary, std::vector<File
 }
 
 // Assimp's PLY reader accepts an ASCII file whose element counts exceed its data (it reads face
-// lines as vertices). Check the header's counts against the lines that follow it.
-void checkAsciiPlyCounts(const std::string& path) {
-    std::ifstream in(path);
+// lines as vertices), and loops forever on an element declared without properties. Check the
+// header - it ends in end_header, every element with items has properties, the vertices have
+// x, y and z - and, for ASCII files, its counts against the lines that follow it.
+void checkPlyHeader(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
     std::string line;
     long expected = 0;
-    bool ascii = false;
+    bool ascii = false, ended = false;
+    struct Element {
+        std::string name;
+        long count = 0;
+        std::vector<std::string> properties;
+    };
+    std::vector<Element> elements;
+    auto malformed = [&](const std::string& why) {
+        throw InputError(path + ": malformed PLY: " + why);
+    };
     while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
         std::istringstream s(line);
         std::string word;
         s >> word;
@@ -234,21 +247,40 @@ void checkAsciiPlyCounts(const std::string& path) {
             s >> word;
             ascii = word == "ascii";
         } else if (word == "element") {
-            long n = 0;
-            s >> word >> n;
-            expected += n;
+            Element e;
+            if (!(s >> e.name >> e.count) || e.count < 0)
+                malformed("header line '" + line + "' is not 'element NAME COUNT'");
+            expected += e.count;
+            elements.push_back(e);
+        } else if (word == "property") {
+            if (elements.empty()) malformed("a property before any element");
+            std::string type, name;
+            s >> type;
+            if (type == "list") s >> type >> type;
+            if (!(s >> name)) malformed("header line '" + line + "' names no property");
+            elements.back().properties.push_back(name);
         } else if (word == "end_header") {
+            ended = true;
             break;
         }
+    }
+    if (!ended) malformed("the header has no end_header line");
+    for (const Element& e : elements) {
+        if (e.count > 0 && e.properties.empty())
+            malformed("element '" + e.name + "' has " + std::to_string(e.count) +
+                      " items but no properties");
+        if (e.name == "vertex" && e.count > 0)
+            for (const char* axis : {"x", "y", "z"})
+                if (std::find(e.properties.begin(), e.properties.end(), axis) == e.properties.end())
+                    malformed(std::string("the vertices have no '") + axis + "' property");
     }
     if (!ascii) return;
     long lines = 0;
     while (std::getline(in, line))
         if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
     if (lines != expected)
-        throw InputError(path + ": malformed PLY: the header's elements need " +
-                         std::to_string(expected) + " data lines, the file has " +
-                         std::to_string(lines));
+        malformed("the header's elements need " + std::to_string(expected) +
+                  " data lines, the file has " + std::to_string(lines));
 }
 
 }  // namespace
@@ -259,7 +291,7 @@ MeshFile readMeshFile(const std::string& path, const MeshTransform& transform) {
         if (!probe) throw InputError(path + ": cannot open mesh file");
     }
     const std::string ext = lowerExtension(path);
-    if (ext == ".ply") checkAsciiPlyCounts(path);
+    if (ext == ".ply") checkPlyHeader(path);
     Assimp::Importer importer;
     // Keep the file's normals as they are (no generation), drop points and lines.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

@@ -79,6 +79,14 @@ std::string exrAttribute(const fs::path& p, const std::string& name) {
     return it == image.attributes().end() ? "" : it->second;
 }
 
+// Waits (up to a minute) until `path` exists: a background run's first checkpoint.
+bool waitForFile(const fs::path& path) {
+    const auto start = std::chrono::steady_clock::now();
+    while (!fs::exists(path) && std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return fs::exists(path);
+}
+
 bool haveMpirun() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
 
 // mpirun as CI runs it: as root in a container, more ranks than cores.
@@ -102,11 +110,7 @@ TEST_CASE("SIGINT after a pass, then --resume, gives the bytes of an uninterrupt
     const pid_t pid = spawn(
         "render s.json -o part.exr --quiet --threads 2 --checkpoint ck.bin --checkpoint-every 0.01",
         dir);
-    const auto start = std::chrono::steady_clock::now();
-    while (!fs::exists(dir.work / "ck.bin") &&
-           std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    REQUIRE(fs::exists(dir.work / "ck.bin"));
+    REQUIRE(waitForFile(dir.work / "ck.bin"));
     kill(pid, SIGINT);
     REQUIRE(waitFor(pid) == 130);
     // The partial outputs are whole and say what they hold.
@@ -137,11 +141,7 @@ TEST_CASE("measure stopped by SIGTERM and resumed prints the uninterrupted docum
     REQUIRE(full.exit_code == 0);
     const pid_t pid = spawn(
         "measure s.json --quiet --spp 20000 --checkpoint ck.bin --checkpoint-every 0.01", dir);
-    const auto start = std::chrono::steady_clock::now();
-    while (!fs::exists(dir.work / "ck.bin") &&
-           std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    REQUIRE(fs::exists(dir.work / "ck.bin"));
+    REQUIRE(waitForFile(dir.work / "ck.bin"));
     kill(pid, SIGTERM);
     REQUIRE(waitFor(pid) == 143);
     const json partial = json::parse(bytesOf(dir.root / "bg.out"));

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "../geometry/test_util.h"
@@ -160,6 +161,28 @@ TEST_CASE("malformed or missing mesh files: InputError naming the file", "[io]")
     requireInputError([] { readMeshFile(data("truncated_binary.ply")); }, "truncated_binary.ply: ");
     requireInputError([] { readMeshFile(data("wrong_count.ply")); }, "wrong_count.ply: ");
     requireInputError([] { readMeshFile(data("not_an_image.png")); }, "not_an_image.png: ");
+}
+
+TEST_CASE("PLY headers Assimp would loop on or misread: InputError, never a hang", "[io]") {
+    const fs::path dir = fs::temp_directory_path() / "candela-test-ply-headers";
+    fs::create_directories(dir);
+    auto write = [&](const char* name, const char* text) {
+        std::ofstream((dir / name).string(), std::ios::binary) << text;
+        return (dir / name).string();
+    };
+    // Assimp 5.2 never returns on this one (an element with items but no properties).
+    const std::string no_properties =
+        write("no_properties.ply", "ply\nformat ascii 1.0\nelement vertex 3\nend_header\nhello\n");
+    requireInputError([&] { readMeshFile(no_properties); },
+                      "malformed PLY: element 'vertex' has 3 items but no properties");
+    const std::string no_end = write("no_end.ply",
+                                     "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
+    requireInputError([&] { readMeshFile(no_end); }, "malformed PLY: the header has no end_header");
+    const std::string no_z = write("no_z.ply",
+                                   "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                   "property float y\nend_header\n0 0\n");
+    requireInputError([&] { readMeshFile(no_z); }, "malformed PLY: the vertices have no 'z'");
+    fs::remove_all(dir);
 }
 
 TEST_CASE("a .gltf whose .bin is missing: InputError naming the file", "[io]") {
