@@ -98,12 +98,24 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
 Checkpoint readCheckpoint(const std::string& path) {
     std::ifstream f(path, std::ios::binary);
     if (!f) throw InputError(path + ": cannot read the checkpoint");
-    const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     auto refuse = [&](const std::string& why) { throw InputError(path + ": " + why); };
-    const size_t end = bytes.find("\nend\n");
-    if (bytes.compare(0, std::strlen(kMagic), kMagic) != 0 || end == std::string::npos)
+    f.seekg(0, std::ios::end);
+    const uint64_t file_bytes = static_cast<uint64_t>(f.tellg());
+    f.seekg(0);
+    // The text header, up to and including "end\n" (at most 64 KiB), is read line by line; the
+    // sums are then read straight into their buffers (a checkpoint can be gigabytes).
+    std::string header_text, line;
+    bool ended = false;
+    while (header_text.size() < (64u << 10) && std::getline(f, line)) {
+        header_text += line + "\n";
+        if (line == "end") {
+            ended = true;
+            break;
+        }
+    }
+    if (header_text.compare(0, std::strlen(kMagic), kMagic) != 0 || !ended)
         refuse("not a Candela checkpoint");
-    std::istringstream header(bytes.substr(0, end + 1));
+    std::istringstream header(header_text);
     std::string magic;
     int version = 0;
     header >> magic >> version;
@@ -112,10 +124,9 @@ Checkpoint readCheckpoint(const std::string& path) {
                "another version of Candela); this one reads version " +
                std::to_string(kFormatVersion));
     Checkpoint c;
-    size_t camera_bytes = 0, sensor_bytes = 0;
-    std::string line;
+    uint64_t camera_bytes = 0, sensor_bytes = 0;
     std::getline(header, line);
-    while (std::getline(header, line)) {
+    while (std::getline(header, line) && line != "end") {
         const size_t space = line.find(' ');
         if (space == std::string::npos) refuse("damaged header line '" + line + "'");
         const std::string key = line.substr(0, space), value = line.substr(space + 1);
@@ -134,20 +145,23 @@ Checkpoint readCheckpoint(const std::string& path) {
             refuse("damaged header line '" + line + "'");
         }
     }
-    const size_t body = end + 5;
-    if (bytes.size() != body + camera_bytes + sensor_bytes + sizeof(uint64_t))
-        refuse("truncated or damaged: " + std::to_string(bytes.size()) + " bytes where the "
-               "header promises " +
-               std::to_string(body + camera_bytes + sensor_bytes + sizeof(uint64_t)));
+    const uint64_t promised = header_text.size() + camera_bytes + sensor_bytes + sizeof(uint64_t);
+    if (camera_bytes > file_bytes || sensor_bytes > file_bytes || file_bytes != promised)
+        refuse("truncated or damaged: " + std::to_string(file_bytes) +
+               " bytes where the header promises " + std::to_string(promised));
+    c.camera_sums.resize(camera_bytes);
+    c.sensor_sums.resize(sensor_bytes);
+    uint64_t digest = 0;
+    f.read(c.camera_sums.data(), static_cast<std::streamsize>(camera_bytes));
+    f.read(c.sensor_sums.data(), static_cast<std::streamsize>(sensor_bytes));
+    f.read(reinterpret_cast<char*>(&digest), sizeof digest);
+    if (!f) refuse("truncated: the file ended while reading it");
     Hash64 h;
-    h.add(bytes.data(), body + camera_bytes + sensor_bytes);
-    uint64_t digest;
-    std::memcpy(&digest, bytes.data() + body + camera_bytes + sensor_bytes, sizeof digest);
+    h.add(header_text.data(), header_text.size());
+    h.add(c.camera_sums.data(), c.camera_sums.size());
+    h.add(c.sensor_sums.data(), c.sensor_sums.size());
     if (digest != h.value()) refuse("damaged: its contents do not match their hash");
     if (c.passes < 1 || c.pass < 0 || c.pass > c.passes) refuse("damaged: pass out of range");
-    c.camera_sums.assign(bytes.begin() + body, bytes.begin() + body + camera_bytes);
-    c.sensor_sums.assign(bytes.begin() + body + camera_bytes,
-                         bytes.begin() + body + camera_bytes + sensor_bytes);
     return c;
 }
 

@@ -63,16 +63,11 @@ RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera
                     const SampledSpectrum L =
                         tracer.radiance(camera.generateRay(x + u.u, y + u.v), wl, sampler);
                     estimator.accumulateTotals(L, wl, totals);
-                    for (int i = 0; i < SampledWavelengths::N; ++i)
-                        if (wl.pdf(i) > 0) {
-                            const int b = estimator.binning().binOf(wl.lambda_nm(i));
-                            if (bin_weight[b] == 0) touched.push_back(b);
-                        }
-                    estimator.accumulateBinMeans(L, wl, bin_sum.data(), bin_weight.data());
+                    estimator.accumulateBinMeans(L, wl, bin_sum.data(), bin_weight.data(),
+                                                 &touched);
                 }
                 // Into the float sums in a fixed order (the touched bins in ascending order).
                 std::sort(touched.begin(), touched.end());
-                touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
                 float* out_sum = sums.binSum(x, y);
                 float* out_weight = sums.binWeight(x, y);
                 for (int b : touched) {

@@ -63,9 +63,11 @@ class SpectralEstimator {
                           double* totals) const;
     // Adds one sample's wavelengths to the per-bin means of film.h: for each lane with pdf > 0,
     // bin_sum[b] += L_i / pdf_i and bin_weight[b] += 1 / pdf_i, b the lane's bin. The bin's mean
-    // spectral value is bin_sum / bin_weight.
+    // spectral value is bin_sum / bin_weight. If `touched` is given, every bin whose weight was
+    // 0 before is appended to it (each once), so a caller can clear or flush only those.
     void accumulateBinMeans(const SampledSpectrum& value, const SampledWavelengths& wl,
-                            double* bin_sum, double* bin_weight) const;
+                            double* bin_sum, double* bin_weight,
+                            std::vector<int>* touched = nullptr) const;
     // The radiometric and photometric estimates of one sample alone (for variances).
     void totals(const SampledSpectrum& value, const SampledWavelengths& wl, double* radiometric,
                 double* photometric) const;
