@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/mpi_world.h"
 #include "app/progressive_run.h"
+#include "scene_io/load_warnings.h"
 #include "scene_io/scene_loader.h"
 #include "spectral/error.h"
 
@@ -93,6 +94,7 @@ int runCandela(int argc, char** argv) {
     };
 
     setPbrtStrictByDefault(pbrt_strict);
+    setLoadWarningsQuiet(!MpiWorld::isRoot());  // rank 0 reports for the job
     try {
         for (auto& [sub, run] : commands)
             if (sub->parsed()) return run();

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include "scene_io/file_materials.h"
 #include "scene_io/ies_file.h"
 #include "scene_io/json_document.h"
+#include "scene_io/load_warnings.h"
 #include "scene_io/pbrt_scene.h"
 #include "scene_io/scene_context.h"
 #include "scene_io/scene_materials.h"
@@ -270,7 +270,7 @@ class Loader {
     void warnOnce(const std::string& message) {
         if (!warned_.insert(message).second) return;
         out_.warnings.push_back(message);
-        std::cerr << "candela: warning: " << message << "\n";
+        printLoadWarning(message);
     }
 
     Emission parseEmission(const json& v, const JsonLoc& at, const Shape& shape) {
@@ -594,7 +594,7 @@ LoadedScene loadScene(const std::string& path, const LoadOptions& options) {
             if (options.warnings)
                 options.warnings->push_back(w);
             else
-                std::cerr << "candela: warning: " << w << "\n";
+                printLoadWarning(w);
         }
         const std::string dir = std::filesystem::path(path).parent_path().string();
         return loadSceneFromDocument(imported.document(), dir.empty() ? "." : dir, options);
