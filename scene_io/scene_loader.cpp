@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "scene_io/file_materials.h"
+#include "scene_io/goniometric_image.h"
 #include "scene_io/ies_file.h"
 #include "scene_io/json_document.h"
 #include "scene_io/load_warnings.h"
@@ -434,10 +435,15 @@ class Loader {
             if (name == "isotropic") return makeIsotropicDistribution();
             if (name == "cosine") return makeCosineDistribution(axis);
             ctx_.fail(dl, "unknown distribution \"" + name +
-                              "\" (known: isotropic, cosine, {\"ies\": file})");
+                              "\" (known: isotropic, cosine, {\"ies\": file}, "
+                              "{\"goniometric\": image})");
         }
         if (!d->is_object())
-            ctx_.fail(dl, "expected \"isotropic\", \"cosine\" or {\"ies\": \"file.ies\"}");
+            ctx_.fail(dl,
+                      "expected \"isotropic\", \"cosine\", {\"ies\": \"file.ies\"} or "
+                      "{\"goniometric\": \"image\"}");
+        // A goniometric image is a relative shape: the light's amount key is required.
+        if (d->contains("goniometric")) return goniometricDistribution(ctx_, *d, dl, axis);
         ctx_.checkKeys(*d, dl, {"ies"});
         const JsonLoc il = dl.key("ies");
         const std::string file = ctx_.resolvePath(ctx_.string(ctx_.require(*d, dl, "ies"), il));
