@@ -79,24 +79,21 @@ std::unique_ptr<ImageIntensityDistribution> goniometricDistribution(const SceneC
     };
     GridFrame frame;
     frame.z = z;
-    const bool has_x = ctx.find(d, "x_axis"), has_y = ctx.find(d, "y_axis");
-    if (has_x) {
+    if (ctx.find(d, "x_axis")) {
         frame.x = ctx.direction(d["x_axis"], at.key("x_axis"));
         perpendicular("x_axis", frame.x, z, "the light's axis");
-    }
-    if (has_y) {
-        frame.y = ctx.direction(d["y_axis"], at.key("y_axis"));
-        perpendicular("y_axis", frame.y, z, "the light's axis");
-        if (has_x) perpendicular("y_axis", frame.y, frame.x, "x_axis");
-    }
-    if (!has_x && has_y) {
-        frame.x = cross(frame.y, z);  // X = Y x Z makes (X, Y, Z) right-handed
-    } else if (!has_x) {
-        Vec3 ref(1, 0, 0);
+    } else {
+        Vec3 ref(1, 0, 0);  // world x made perpendicular to the axis (world z if parallel)
         if (std::abs(dot(ref, z)) > 1 - 1e-6) ref = Vec3(0, 0, 1);
         frame.x = normalize(ref - z * dot(ref, z));
     }
-    if (!has_y) frame.y = cross(z, frame.x);
+    if (ctx.find(d, "y_axis")) {
+        frame.y = ctx.direction(d["y_axis"], at.key("y_axis"));
+        perpendicular("y_axis", frame.y, z, "the light's axis");
+        perpendicular("y_axis", frame.y, frame.x, "x_axis (or its default)");
+    } else {
+        frame.y = cross(z, frame.x);  // right-handed
+    }
 
     const JsonLoc file_at = at.key("goniometric");
     const std::string path =
