@@ -1,12 +1,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene_io/goniometric_image.h"
 #include "scene_io/pbrt_converter.h"
 #include "spectral/constants.h"
 #include "spectral/error.h"
 
 namespace candela::pbrt_import {
-
 
 json Converter::lightSpectrum(Params& p, const char* name, double* factor) {
     const PbrtParam* s = p.findTyped(name, {"rgb", "spectrum", "blackbody"});
@@ -73,6 +73,8 @@ void Converter::light(const PbrtStatement& st) {
             {"type", "dome"},
             {"spectrum", s},
             {"radiance", {{"value", num(scale * f * (e > 0 ? e / kPi : 1.0))}, {"unit", "cd/m2"}}}};
+    } else if (type == "goniometric") {
+        l = goniometric(p, st, scale);
     } else {
         unsupported("light " + type, st.loc, "LightSource \"" + type + "\"");
         return;
@@ -81,6 +83,69 @@ void Converter::light(const PbrtStatement& st) {
     const size_t i = out_.scene["lights"].size();
     out_.scene["lights"].push_back(l);
     at("/lights/" + std::to_string(i), st.loc);
+}
+
+// pbrt-v4's GoniometricLight::Create (lights.cpp): the image read as one channel (Y, or the
+// average of R, G, B), square, no infinite or NaN pixels; scale /= SpectrumToPhotometric(I) (the
+// factor f here); with "power" P > 0, scale *= P / k_e with k_e = 4 pi sum(pixels) / (w h) (the
+// image's integral over the sphere, its pixels being equal solid angles). Its I(w) is
+// scale I(lambda) pixel(EqualAreaSphereToSquare(w')) with the nearest pixel (LookupNearest,
+// clamped) and w' = (renderFromLight swapYZ)^-1 w: light-space (x, z, y). So in Candela the image
+// is an equal-area, nearest-pixel goniometric distribution whose frame is X, Y, Z = rows 0, 2, 1
+// of the CTM's inverse 3x3 part (the swap makes it a mirror image of the light's frame:
+// Y = -(Z x X)), at the light-space origin, with I0 = scale f P_max (P / k_e) cd at the
+// brightest pixel P_max (pbrt-v4's luminous intensity is int ybar I dl: scene_io/pbrt_scene.h).
+json Converter::goniometric(Params& p, const PbrtStatement& st, double scale) {
+    double f = 1;
+    json s = lightSpectrum(p, "I", &f);
+    const double power = p.getFloat("power", -1);
+    const std::string file = p.getString("filename", "");
+    if (file.empty())
+        fail(st.loc, p.what() + ": needs \"string filename\" (an equal-area intensity image)");
+    const std::string path = resolveFile(file, st.loc);
+    IntensityGrid grid;
+    try {
+        grid = readIntensityImage(path, IntensityImageEncoding::Auto);
+    } catch (const InputError& e) {
+        fail(st.loc, p.what() + ": " + e.what());
+    }
+    if (grid.width != grid.height)
+        fail(st.loc, p.what() + ": " + path + ": image resolution (" + std::to_string(grid.width) +
+                         ", " + std::to_string(grid.height) +
+                         ") is not square, as pbrt-v4's equal-area images must be");
+    double sum = 0, peak = 0;
+    for (double v : grid.values) sum += v, peak = std::max(peak, v);
+    if (!(peak > 0)) fail(st.loc, p.what() + ": " + path + ": the image is zero everywhere");
+    const double k_e = 4 * kPi * sum / (static_cast<double>(grid.width) * grid.height);
+    const double cd = scale * f * peak * (power > 0 ? power / k_e : 1.0);
+
+    PbrtMatrix inv;
+    if (!gs_.ctm.inverse(&inv)) fail(st.loc, p.what() + ": the transform is singular");
+    auto row = [&](int i) { return Vec3(inv.m[i][0], inv.m[i][1], inv.m[i][2]); };
+    const Vec3 r0 = row(0), r1 = row(1), r2 = row(2);
+    const double n0 = length(r0);
+    const bool rigid = std::abs(n0 - 1) <= 1e-6 && std::abs(length(r1) - 1) <= 1e-6 &&
+                       std::abs(length(r2) - 1) <= 1e-6 && std::abs(dot(r0, r1)) <= 1e-6 &&
+                       std::abs(dot(r1, r2)) <= 1e-6 && std::abs(dot(r2, r0)) <= 1e-6;
+    Vec3 z = normalize(r1), x = normalize(r0 - z * dot(r0, z));
+    Vec3 y = cross(z, x);
+    if (dot(y, r2) < 0) y = -y;  // the handedness the transform and the swap give
+    if (!rigid)
+        unsupported("goniometric transform", st.loc,
+                    "a goniometric light under a transform with scale or shear (pbrt-v4 looks up "
+                    "its image at an unnormalised direction there)",
+                    "drawn with the transform's rotation alone");
+    return {{"type", "point"},
+            {"position", vec(gs_.ctm.point(Vec3(0, 0, 0)))},
+            {"axis", vec(z)},
+            {"spectrum", s},
+            {"distribution",
+             {{"goniometric", relativePath(path)},
+              {"mapping", "equal_area"},
+              {"interpolation", "nearest"},
+              {"x_axis", vec(x)},
+              {"y_axis", vec(y)}}},
+            {"intensity", {{"value", num(cd)}, {"unit", "cd"}}}};
 }
 
 // The area light's emission for a pbrt shape of area A (per triangle for meshes; NaN: not

@@ -220,6 +220,7 @@ class Converter {
     // lights (pbrt_convert_lights.cpp)
     json lightSpectrum(Params& p, const char* name, double* factor);
     void light(const PbrtStatement& st);
+    json goniometric(Params& p, const PbrtStatement& st, double scale);
     std::optional<json> emission(const GraphicsState& g, double area_m2);
 
     // shapes (pbrt_convert_shapes.cpp)

@@ -116,15 +116,15 @@ TEST_CASE("pbrt import: each hand-written scene becomes the JSON written by hand
 TEST_CASE("pbrt import: unsupported input is reported once per kind with file and line", "[pbrt]") {
     const std::string text =
         "WorldBegin\n"
-        "LightSource \"goniometric\" \"string filename\" \"x.exr\"\n"
-        "LightSource \"goniometric\"\n"
+        "LightSource \"projection\" \"string filename\" \"x.exr\"\n"
+        "LightSource \"projection\"\n"
         "Shape \"sphere\" \"float zmax\" 0.5\n"
         "Shape \"sphere\" \"float zmax\" 0.25 \"float wobble\" 3\n"
         "Shape \"cylinder\"\n"
         "MakeNamedMedium \"fog\" \"string type\" \"homogeneous\"\n";
     const PbrtImport got = importText(text);
     REQUIRE(got.warnings.size() == 5);
-    CHECK(got.warnings[0].rfind("test.pbrt:2: LightSource \"goniometric\"", 0) == 0);
+    CHECK(got.warnings[0].rfind("test.pbrt:2: LightSource \"projection\"", 0) == 0);
     CHECK(got.warnings[1] ==
           "test.pbrt:4: a partial sphere (zmin/zmax/phimax) is not supported (drawn whole)");
     CHECK(got.warnings[2].rfind("test.pbrt:5: Shape \"sphere\": parameter \"wobble\"", 0) == 0);

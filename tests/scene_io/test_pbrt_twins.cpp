@@ -13,6 +13,7 @@
 #include "picture_io/image_file.h"
 #include "scene_io/pbrt_scene.h"
 #include "scene_io/scene_loader.h"
+#include "support/exr_test_writer.h"
 #include "transport/renderer.h"
 
 using namespace candela;
@@ -215,4 +216,62 @@ TEST_CASE("pbrt twin: a smooth dielectric sphere vanishes in a uniform sky", "[p
         "LightSource \"infinite\"\n"
         "Material \"dielectric\" \"float eta\" 1.5\nShape \"sphere\"\n";
     checkTwin(text, 1.0, 64);
+}
+
+namespace {
+
+// A 3 x 3 single-channel ("Y") EXR, rows from the top: 1 2 1 / 1 3 1 / 1 4 1 (sum 15).
+std::string writeNineExr() {
+    const fs::path dir = fs::temp_directory_path() / "candela_test_pbrt_goniometric";
+    fs::create_directories(dir);
+    ExrTestPart part;
+    part.width = part.height = 3;
+    part.channels = {{"Y", {1, 2, 1, 1, 3, 1, 1, 4, 1}, false}};
+    writeTestExr((dir / "nine.exr").string(), {part});
+    return (dir / "nine.exr").string();
+}
+
+}  // namespace
+
+TEST_CASE("pbrt twin: a goniometric light with power, its image's y/z swap and transform",
+          "[pbrt][twin]") {
+    // pbrt-v4 (GoniometricLight::Create, lights.cpp): scale /= SpectrumToPhotometric(I), then
+    // with "power" P: scale *= P / k_e, k_e = 4 pi sum(pixels) / (w h) = 4 pi 15 / 9 = 20 pi / 3
+    // sr. I(w) = scale I(lambda) pixel(uv), uv = EqualAreaSphereToSquare(w'), w' the direction in
+    // the light's frame after swapYZ, (x, y, z) -> (x, z, y); the pixel is LookupNearest's
+    // (int(u w), int(v h)), rows from the top of the file. So the luminous intensity toward w is
+    // pixel(uv) P / k_e cd (int ybar I dl = 1 per unit scale), and a floor of reflectance 0.5 at
+    // distance h seen from the light has L = 0.5 I cos^3 theta / (pi h^2).
+    const std::string image = writeNineExr();
+    const double k_e = 4 * M_PI * 15 / 9;
+    SECTION("untransformed: +z in the world is w' = (0, 1, 0), uv = (1/2, 1): the bottom row") {
+        // EqualAreaSphereToSquare(0, 1, 0) = (0.5, 1) -> pixel (int(1.5), int(3)) = (1, 3),
+        // clamped to (1, 2), value 4. A wall at z = 2 seen from the light along +z (fov 4 deg,
+        // all within that pixel).
+        const double I = 4 * 100 / k_e;
+        const std::string text =
+            "LookAt 0 0 0  0 0 1  0 1 0\nCamera \"perspective\" \"float fov\" 4\n"
+            "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\nWorldBegin\n"
+            "LightSource \"goniometric\" \"string filename\" \"" +
+            image +
+            "\" \"float power\" 100\n"
+            "Material \"diffuse\" \"float reflectance\" 0.5\n"
+            "Shape \"bilinearmesh\" \"point3 P\" [-50 -50 2  50 -50 2  -50 50 2  50 50 2]\n";
+        checkTwin(text, 0.5 * I / (M_PI * 4) * meanCos3(4, 16, 16), 16);
+    }
+    SECTION("Translate 0 2 0, Rotate 180 about x, scale 2: the image centre points down") {
+        // renderFromLight = T R, R = diag(1, -1, -1): straight down, world (0, -1, 0), is light
+        // (0, 1, 0), w' = (0, 0, 1), uv = (1/2, 1/2): the centre pixel, value 3; I = 2 x 3 P / k_e.
+        const double I = 2 * 3 * 100 / k_e;
+        const std::string text =
+            "LookAt 0 2 0  0 0 0  0 0 1\nCamera \"perspective\" \"float fov\" 4\n"
+            "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\nWorldBegin\n"
+            "AttributeBegin\nTranslate 0 2 0\nRotate 180 1 0 0\n"
+            "LightSource \"goniometric\" \"string filename\" \"" +
+            image +
+            "\" \"float power\" 100 \"float scale\" 2\nAttributeEnd\n"
+            "Material \"diffuse\" \"float reflectance\" 0.5\n"
+            "Shape \"bilinearmesh\" \"point3 P\" [-50 0 -50  50 0 -50  -50 0 50  50 0 50]\n";
+        checkTwin(text, 0.5 * I / (M_PI * 4) * meanCos3(4, 16, 16), 16);
+    }
 }
