@@ -60,10 +60,10 @@ TEST_CASE("import writes the Candela JSON with paths relative to it, and render 
 TEST_CASE("import and render warn about unsupported input, and --strict makes it exit 2",
           "[pbrt][cli]") {
     TempDir dir;
-    write(dir.work / "u.pbrt", "WorldBegin\nLightSource \"goniometric\"\nShape \"sphere\"\n");
+    write(dir.work / "u.pbrt", "WorldBegin\nLightSource \"projection\"\nShape \"sphere\"\n");
     const Run r = cli("import u.pbrt -o u.json", dir);
     CHECK(r.exit_code == 0);
-    CHECK(r.err.find("u.pbrt:2: LightSource \"goniometric\" is not supported (skipped)") !=
+    CHECK(r.err.find("u.pbrt:2: LightSource \"projection\" is not supported (skipped)") !=
           std::string::npos);
     const Run s = cli("import u.pbrt -o v.json --strict", dir);
     CHECK(s.exit_code == 2);
