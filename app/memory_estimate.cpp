@@ -73,8 +73,8 @@ RenderMemoryEstimate estimateRenderMemory(int width, int height, int bins, uint6
                                           uint64_t writer_bytes) {
     RenderMemoryEstimate e;
     const uint64_t pixels = mul(static_cast<uint64_t>(width), static_cast<uint64_t>(height));
-    const uint64_t floats = kFloatsPerBin * static_cast<uint64_t>(bins) + kFloatsPerPixelBesidesBins;
-    e.pixels_bytes = mul(mul(pixels, floats), sizeof(float));
+    const uint64_t bytes = add(mul(kBytesPerBin, static_cast<uint64_t>(bins)), kBytesPerPixelBesidesBins);
+    e.pixels_bytes = mul(pixels, bytes);
     e.writer_bytes = writer_bytes;
     e.geometry_bytes = mul(triangles, kGeometryBytesPerTriangle);
     e.fixed_bytes = kFixedOverheadBytes;
@@ -153,9 +153,9 @@ std::optional<std::string> memoryRefusal(const std::string& what, int width, int
     if (still_needed < estimate.pixels_bytes) still_needed = estimate.pixels_bytes;
     if (still_needed <= available.bytes) return std::nullopt;
     char size[96];
-    std::snprintf(size, sizeof size, "%dx%d pixels x (%llu x %d bins + %llu) floats", width, height,
-                  static_cast<unsigned long long>(kFloatsPerBin), bins,
-                  static_cast<unsigned long long>(kFloatsPerPixelBesidesBins));
+    std::snprintf(size, sizeof size, "%dx%d pixels x (%llu x %d bins + %llu) bytes", width, height,
+                  static_cast<unsigned long long>(kBytesPerBin), bins,
+                  static_cast<unsigned long long>(kBytesPerPixelBesidesBins));
     std::string m = what + ": the render needs about " + formatBytes(total) + " of memory (" +
                     formatBytes(estimate.pixels_bytes) + " for " + size;
     if (estimate.writer_bytes)

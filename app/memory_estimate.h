@@ -39,10 +39,10 @@ class Scene;
 
 inline constexpr uint64_t kGeometryBytesPerTriangle = 400;
 inline constexpr uint64_t kFixedOverheadBytes = 160ull << 20;  // 160 MiB
-// Floats per pixel: 2 per bin (sums and weights), and 15 besides: 5 double totals (10 floats)
-// and the film's 5 float totals.
-inline constexpr uint64_t kFloatsPerBin = 2;
-inline constexpr uint64_t kFloatsPerPixelBesidesBins = 15;
+// Bytes per pixel: 6 per bin (a float sum and a 16-bit count, camera_accumulator.h), and 60
+// besides: 5 double totals and the film's 5 float totals.
+inline constexpr uint64_t kBytesPerBin = 6;
+inline constexpr uint64_t kBytesPerPixelBesidesBins = 60;
 
 struct RenderMemoryEstimate {
     uint64_t pixels_bytes = 0;

@@ -11,12 +11,12 @@ namespace {
 // The per-bin means of film.h from a pixel's sums, written over bin_sum: a bin without samples
 // takes the value of the straight line between the nearest bins on either side that have one
 // (the nearest one's value beyond the last).
-void binMeansInPlace(float* bin_sum, const float* bin_weight, int bins) {
+void binMeansInPlace(float* bin_sum, const uint16_t* bin_count, int bins) {
     int previous = -1;         // last bin with a sample
     double previous_mean = 0;  // its mean
     for (int b = 0; b <= bins; ++b) {
-        if (b < bins && !(bin_weight[b] > 0)) continue;
-        const double here = b < bins ? static_cast<double>(bin_sum[b]) / bin_weight[b] : 0;
+        if (b < bins && bin_count[b] == 0) continue;
+        const double here = b < bins ? static_cast<double>(bin_sum[b]) / bin_count[b] : 0;
         const double before = previous >= 0 ? previous_mean : here;
         // Fill the gap (previous, b) between two sampled bins, or up to the ends.
         for (int g = previous + 1; g < b; ++g) {
@@ -57,7 +57,7 @@ CameraAccumulator::CameraAccumulator(int width, int height, const SpectralBinnin
       bins_(binning.count()),
       totals_(static_cast<size_t>(width) * height * Film::kTotals, 0.0),
       bin_sum_(static_cast<size_t>(width) * height * bins_, 0.0f),
-      bin_weight_(static_cast<size_t>(width) * height * bins_, 0.0f) {
+      bin_count_(static_cast<size_t>(width) * height * bins_, 0) {
     for (int y = 0; y < height; y += kTileSize)
         for (int x = 0; x < width; x += kTileSize)
             tiles_.push_back({x, y, std::min(width, x + kTileSize), std::min(height, y + kTileSize)});
@@ -67,7 +67,7 @@ size_t CameraAccumulator::packedBytes(const std::vector<int>& tile_ids) const {
     size_t pixels = 0;
     for (int t : tile_ids)
         pixels += static_cast<size_t>(tiles_.at(t).x1 - tiles_[t].x0) * (tiles_[t].y1 - tiles_[t].y0);
-    return pixels * (Film::kTotals * sizeof(double) + 2 * bins_ * sizeof(float));
+    return pixels * (Film::kTotals * sizeof(double) + bins_ * (sizeof(float) + sizeof(uint16_t)));
 }
 
 std::vector<char> CameraAccumulator::pack(const std::vector<int>& tile_ids) const {
@@ -79,7 +79,7 @@ std::vector<char> CameraAccumulator::pack(const std::vector<int>& tile_ids) cons
             const size_t n = tile.x1 - tile.x0, i = index(tile.x0, y);
             copyOut(out, &totals_[i * Film::kTotals], n * Film::kTotals);
             copyOut(out, &bin_sum_[i * bins_], n * bins_);
-            copyOut(out, &bin_weight_[i * bins_], n * bins_);
+            copyOut(out, &bin_count_[i * bins_], n * bins_);
         }
     }
     return bytes;
@@ -97,7 +97,7 @@ void CameraAccumulator::unpack(const std::vector<int>& tile_ids, const std::vect
             const size_t n = tile.x1 - tile.x0, i = index(tile.x0, y);
             copyIn(in, &totals_[i * Film::kTotals], n * Film::kTotals);
             copyIn(in, &bin_sum_[i * bins_], n * bins_);
-            copyIn(in, &bin_weight_[i * bins_], n * bins_);
+            copyIn(in, &bin_count_[i * bins_], n * bins_);
         }
     }
 }
@@ -109,8 +109,8 @@ Film CameraAccumulator::finish(int spp) && {
         totals[i] = spp > 0 ? static_cast<float>(totals_[i] / spp) : 0.0f;
     std::vector<double>().swap(totals_);
     for (size_t p = 0; p < pixels; ++p)
-        binMeansInPlace(&bin_sum_[p * bins_], &bin_weight_[p * bins_], bins_);
-    std::vector<float>().swap(bin_weight_);
+        binMeansInPlace(&bin_sum_[p * bins_], &bin_count_[p * bins_], bins_);
+    std::vector<uint16_t>().swap(bin_count_);
     return Film(width_, height_, binning_, std::move(totals), std::move(bin_sum_));
 }
 

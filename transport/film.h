@@ -3,10 +3,12 @@
 //    unbiased estimate sum_i w_i f(l_i) L_i averaged over the pixel's samples
 //    (spectral_estimator.h);
 //  - spectral: per bin, the mean spectral radiance (W/m2/sr/nm) of the wavelength samples that fell
-//    in the bin, each weighted by 1 / pdf(lambda) so that the mean is over the bin's wavelengths
-//    rather than over the sampler's density (a self-normalised estimate, as pbrt-v4's spectral
-//    film averages per bucket). A flat spectrum therefore reads flat in every bin that has a
-//    sample. A bin no sample of the pixel fell in (few samples, narrow bins) is interpolated
+//    in the bin, every sample counting once (as pbrt-v4's SpectralFilm averages per bucket). A
+//    flat spectrum therefore reads flat in every bin that has a sample. Within a bin the samples
+//    follow the wavelength sampler's density p, so the mean estimates the p-weighted average of L
+//    over the bin; p changes by at most 0.25% across a 1 nm bin and 2.5% across a 10 nm bin
+//    (spectral/wavelength_sampler.h), so that differs from the plain bin average by at most that
+//    fraction of L's own change across the bin. A bin no sample of the pixel fell in (few samples, narrow bins) is interpolated
 //    linearly between the nearest bins that have one, so a flat spectrum reads flat in every
 //    bin. The estimate is consistent, not unbiased: its bias falls as 1/n with the samples in
 //    the bin. (With the Sobol sampler and 16 spp, every 10 nm bin of 360-830 nm has a sample.)

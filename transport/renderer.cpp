@@ -48,7 +48,8 @@ RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera
         const uint64_t rays_before = PathTracer::raysTracedOnThisThread();
         // This pass's bin sums of one pixel in double, and the bins it touched (a pass of n
         // samples touches at most 4n bins, so the per-pass cost does not grow with the bins).
-        std::vector<double> bin_sum(bins, 0.0), bin_weight(bins, 0.0);
+        std::vector<double> bin_sum(bins, 0.0);
+        std::vector<uint32_t> bin_count(bins, 0);
         std::vector<int> touched;
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x) {
@@ -63,17 +64,21 @@ RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera
                     const SampledSpectrum L =
                         tracer.radiance(camera.generateRay(x + u.u, y + u.v), wl, sampler);
                     estimator.accumulateTotals(L, wl, totals);
-                    estimator.accumulateBinMeans(L, wl, bin_sum.data(), bin_weight.data(),
+                    estimator.accumulateBinMeans(L, wl, bin_sum.data(), bin_count.data(),
                                                  &touched);
                 }
                 // Into the float sums in a fixed order (the touched bins in ascending order).
                 std::sort(touched.begin(), touched.end());
                 float* out_sum = sums.binSum(x, y);
-                float* out_weight = sums.binWeight(x, y);
+                uint16_t* out_count = sums.binCount(x, y);
                 for (int b : touched) {
-                    out_sum[b] = static_cast<float>(out_sum[b] + bin_sum[b]);
-                    out_weight[b] = static_cast<float>(out_weight[b] + bin_weight[b]);
-                    bin_sum[b] = bin_weight[b] = 0;
+                    // A full bin takes no more samples (camera_accumulator.h).
+                    if (out_count[b] + bin_count[b] <= CameraAccumulator::kMaxBinCount) {
+                        out_sum[b] = static_cast<float>(out_sum[b] + bin_sum[b]);
+                        out_count[b] = static_cast<uint16_t>(out_count[b] + bin_count[b]);
+                    }
+                    bin_sum[b] = 0;
+                    bin_count[b] = 0;
                 }
                 touched.clear();
             }

@@ -94,15 +94,14 @@ void SpectralEstimator::accumulateTotals(const SampledSpectrum& value, const Sam
 
 void SpectralEstimator::accumulateBinMeans(const SampledSpectrum& value,
                                            const SampledWavelengths& wl, double* bin_sum,
-                                           double* bin_weight,
+                                           uint32_t* bin_count,
                                            std::vector<int>* touched) const {
     for (int i = 0; i < SampledWavelengths::N; ++i) {
         if (!(wl.pdf(i) > 0)) continue;  // an inactive or terminated lane is no sample
-        const double inv_pdf = 1.0 / wl.pdf(i);
         const int b = binning_.binOf(wl.lambda_nm(i));
-        if (touched && bin_weight[b] == 0) touched->push_back(b);
-        bin_sum[b] += value[i] * inv_pdf;
-        bin_weight[b] += inv_pdf;
+        if (touched && bin_count[b] == 0) touched->push_back(b);
+        bin_sum[b] += value[i];
+        ++bin_count[b];
     }
 }
 

@@ -14,6 +14,7 @@
 //   PPF       W = the same on 400-700 nm   (PPFD for irradiance)
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "spectral/dense_spectrum.h"
@@ -62,11 +63,11 @@ class SpectralEstimator {
     void accumulateTotals(const SampledSpectrum& value, const SampledWavelengths& wl,
                           double* totals) const;
     // Adds one sample's wavelengths to the per-bin means of film.h: for each lane with pdf > 0,
-    // bin_sum[b] += L_i / pdf_i and bin_weight[b] += 1 / pdf_i, b the lane's bin. The bin's mean
-    // spectral value is bin_sum / bin_weight. If `touched` is given, every bin whose weight was
-    // 0 before is appended to it (each once), so a caller can clear or flush only those.
+    // bin_sum[b] += L_i and bin_count[b] += 1, b the lane's bin. The bin's mean spectral value is
+    // bin_sum / bin_count. If `touched` is given, every bin whose count was 0 before is appended
+    // to it (each once), so a caller can clear or flush only those.
     void accumulateBinMeans(const SampledSpectrum& value, const SampledWavelengths& wl,
-                            double* bin_sum, double* bin_weight,
+                            double* bin_sum, uint32_t* bin_count,
                             std::vector<int>* touched = nullptr) const;
     // The radiometric and photometric estimates of one sample alone (for variances).
     void totals(const SampledSpectrum& value, const SampledWavelengths& wl, double* radiometric,

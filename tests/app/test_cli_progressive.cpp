@@ -273,7 +273,8 @@ TEST_CASE("bad checkpoints and progressive options: exit 2, named, checkpoint un
     refused("render s.json --quiet --resume flipped.bin", "flipped.bin: damaged");
     // Another format version (another version of Candela).
     std::string other_version = original;
-    other_version.replace(other_version.find("candela-checkpoint 1"), 20, "candela-checkpoint 7");
+    const std::string magic = "candela-checkpoint ";
+    other_version[other_version.find(magic) + magic.size()] = '7';  // the version's one digit
     std::ofstream(dir.work / "v7.bin", std::ios::binary) << other_version;
     refused("render s.json --quiet --resume v7.bin", "format version 7");
     // Not a checkpoint.
