@@ -51,7 +51,7 @@ void writeText(const std::string& path, const std::string& text) {
 
 // Refuses (InputError, exit 2) before any work when the camera's film and image would not fit in
 // the memory this machine has available (app/memory_estimate.h).
-void checkRenderMemory(const LoadedScene& scene, const std::string& what,
+void checkRenderMemory(const LoadedScene& scene, const std::string& what, int spp,
                        const SpectralExrWriteOptions& exr_options) {
     if (!scene.camera) return;
     const auto available = availableMemory();
@@ -65,8 +65,11 @@ void checkRenderMemory(const LoadedScene& scene, const std::string& what,
         scene.outputs.exr.empty()
             ? 0
             : exrWriterBufferBytes(width, static_cast<std::size_t>(bins) + 8, exr_options);
-    const RenderMemoryEstimate estimate = estimateRenderMemory(
-        width, height, bins, scene.scene ? triangleCount(*scene.scene) : 0, writer_bytes);
+    const uint64_t samples_per_pixel =
+        static_cast<uint64_t>(spp) * scene.scene->wavelengthSampler().activeLanes();
+    const RenderMemoryEstimate estimate =
+        estimateRenderMemory(width, height, bins, samples_per_pixel,
+                             scene.scene ? triangleCount(*scene.scene) : 0, writer_bytes);
     if (const auto refusal =
             memoryRefusal(what, width, height, bins, estimate, residentBytes(), *available))
         throw InputError(*refusal);
@@ -93,7 +96,7 @@ int runRender(const RenderCommand& cmd) {
     }
     SpectralExrWriteOptions exr_options;
     exr_options.threads = cmd.run.threads;
-    checkRenderMemory(scene, cmd.scene, exr_options);
+    checkRenderMemory(scene, cmd.scene, spp, exr_options);
 
     validateProgressiveOptions(cmd.progressive);
     ProgressiveResult run = runProgressive(scene, cmd.run, cmd.progressive, scene.camera.has_value(),

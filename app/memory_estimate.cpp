@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "geometry/shape.h"
+#include "transport/camera_accumulator.h"
 #include "transport/scene.h"
 
 namespace candela {
@@ -69,11 +70,14 @@ uint64_t RenderMemoryEstimate::total() const {
     return add(add(pixels_bytes, writer_bytes), add(geometry_bytes, fixed_bytes));
 }
 
-RenderMemoryEstimate estimateRenderMemory(int width, int height, int bins, uint64_t triangles,
+RenderMemoryEstimate estimateRenderMemory(int width, int height, int bins,
+                                          uint64_t samples_per_pixel, uint64_t triangles,
                                           uint64_t writer_bytes) {
     RenderMemoryEstimate e;
+    e.bytes_per_bin = sizeof(float) + CameraAccumulator::countBytesFor(samples_per_pixel);
     const uint64_t pixels = mul(static_cast<uint64_t>(width), static_cast<uint64_t>(height));
-    const uint64_t bytes = add(mul(kBytesPerBin, static_cast<uint64_t>(bins)), kBytesPerPixelBesidesBins);
+    const uint64_t bytes =
+        add(mul(e.bytes_per_bin, static_cast<uint64_t>(bins)), kBytesPerPixelBesidesBins);
     e.pixels_bytes = mul(pixels, bytes);
     e.writer_bytes = writer_bytes;
     e.geometry_bytes = mul(triangles, kGeometryBytesPerTriangle);
@@ -154,7 +158,7 @@ std::optional<std::string> memoryRefusal(const std::string& what, int width, int
     if (still_needed <= available.bytes) return std::nullopt;
     char size[96];
     std::snprintf(size, sizeof size, "%dx%d pixels x (%llu x %d bins + %llu) bytes", width, height,
-                  static_cast<unsigned long long>(kBytesPerBin), bins,
+                  static_cast<unsigned long long>(estimate.bytes_per_bin), bins,
                   static_cast<unsigned long long>(kBytesPerPixelBesidesBins));
     std::string m = what + ": the render needs about " + formatBytes(total) + " of memory (" +
                     formatBytes(estimate.pixels_bytes) + " for " + size;

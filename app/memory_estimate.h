@@ -39,9 +39,8 @@ class Scene;
 
 inline constexpr uint64_t kGeometryBytesPerTriangle = 400;
 inline constexpr uint64_t kFixedOverheadBytes = 160ull << 20;  // 160 MiB
-// Bytes per pixel: 6 per bin (a float sum and a 16-bit count, camera_accumulator.h), and 60
-// besides: 5 double totals and the film's 5 float totals.
-inline constexpr uint64_t kBytesPerBin = 6;
+// Bytes per pixel: per bin a float sum and a count of 1, 2 or 4 bytes (camera_accumulator.h),
+// and 60 besides: 5 double totals and the film's 5 float totals.
 inline constexpr uint64_t kBytesPerPixelBesidesBins = 60;
 
 struct RenderMemoryEstimate {
@@ -49,11 +48,14 @@ struct RenderMemoryEstimate {
     uint64_t writer_bytes = 0;
     uint64_t geometry_bytes = 0;
     uint64_t fixed_bytes = 0;
+    uint64_t bytes_per_bin = 0;  // of the pixels' progressive sums
     uint64_t total() const;
 };
 
-// Products saturate at UINT64_MAX instead of wrapping.
-RenderMemoryEstimate estimateRenderMemory(int width, int height, int bins, uint64_t triangles,
+// samples_per_pixel: spp x wavelength lanes (sets the width of the bins' counts). Products
+// saturate at UINT64_MAX instead of wrapping.
+RenderMemoryEstimate estimateRenderMemory(int width, int height, int bins,
+                                          uint64_t samples_per_pixel, uint64_t triangles,
                                           uint64_t writer_bytes);
 
 // Triangles of the scene's meshes and rectangles (spheres and disks are analytic: none).

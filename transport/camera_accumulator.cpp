@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -11,7 +12,8 @@ namespace {
 // The per-bin means of film.h from a pixel's sums, written over bin_sum: a bin without samples
 // takes the value of the straight line between the nearest bins on either side that have one
 // (the nearest one's value beyond the last).
-void binMeansInPlace(float* bin_sum, const uint16_t* bin_count, int bins) {
+template <typename Count>
+void binMeansInPlace(float* bin_sum, const Count* bin_count, int bins) {
     int previous = -1;         // last bin with a sample
     double previous_mean = 0;  // its mean
     for (int b = 0; b <= bins; ++b) {
@@ -48,26 +50,51 @@ void copyIn(const char*& in, T* to, size_t n) {
     in += n * sizeof(T);
 }
 
+// Adds a pass's counts into counts of type Count (the widest saturates, see the header).
+template <typename Count>
+void addCounts(float* sum, uint8_t* count_bytes, const std::vector<int>& touched, double* pass_sum,
+               uint32_t* pass_count) {
+    Count* count = reinterpret_cast<Count*>(count_bytes);
+    for (int b : touched) {
+        if (pass_count[b] <= static_cast<uint32_t>(std::numeric_limits<Count>::max() - count[b])) {
+            sum[b] = static_cast<float>(sum[b] + pass_sum[b]);
+            count[b] = static_cast<Count>(count[b] + pass_count[b]);
+        }
+        pass_sum[b] = 0;
+        pass_count[b] = 0;
+    }
+}
+
 }  // namespace
 
-CameraAccumulator::CameraAccumulator(int width, int height, const SpectralBinning& binning)
+int CameraAccumulator::countBytesFor(uint64_t samples_per_pixel) {
+    if (samples_per_pixel <= std::numeric_limits<uint8_t>::max()) return 1;
+    if (samples_per_pixel <= std::numeric_limits<uint16_t>::max()) return 2;
+    return 4;
+}
+
+CameraAccumulator::CameraAccumulator(int width, int height, const SpectralBinning& binning,
+                                     uint64_t samples_per_pixel)
     : width_(width),
       height_(height),
       binning_(binning),
       bins_(binning.count()),
+      count_bytes_(countBytesFor(samples_per_pixel)),
       totals_(static_cast<size_t>(width) * height * Film::kTotals, 0.0),
       bin_sum_(static_cast<size_t>(width) * height * bins_, 0.0f),
-      bin_count_(static_cast<size_t>(width) * height * bins_, 0) {
+      bin_count_(static_cast<size_t>(width) * height * bins_ * count_bytes_, 0) {
     for (int y = 0; y < height; y += kTileSize)
         for (int x = 0; x < width; x += kTileSize)
-            tiles_.push_back({x, y, std::min(width, x + kTileSize), std::min(height, y + kTileSize)});
+            tiles_.push_back(
+                {x, y, std::min(width, x + kTileSize), std::min(height, y + kTileSize)});
 }
 
 size_t CameraAccumulator::packedBytes(const std::vector<int>& tile_ids) const {
     size_t pixels = 0;
     for (int t : tile_ids)
-        pixels += static_cast<size_t>(tiles_.at(t).x1 - tiles_[t].x0) * (tiles_[t].y1 - tiles_[t].y0);
-    return pixels * (Film::kTotals * sizeof(double) + bins_ * (sizeof(float) + sizeof(uint16_t)));
+        pixels +=
+            static_cast<size_t>(tiles_.at(t).x1 - tiles_[t].x0) * (tiles_[t].y1 - tiles_[t].y0);
+    return pixels * (Film::kTotals * sizeof(double) + bins_ * (sizeof(float) + count_bytes_));
 }
 
 std::vector<char> CameraAccumulator::pack(const std::vector<int>& tile_ids) const {
@@ -79,7 +106,7 @@ std::vector<char> CameraAccumulator::pack(const std::vector<int>& tile_ids) cons
             const size_t n = tile.x1 - tile.x0, i = index(tile.x0, y);
             copyOut(out, &totals_[i * Film::kTotals], n * Film::kTotals);
             copyOut(out, &bin_sum_[i * bins_], n * bins_);
-            copyOut(out, &bin_count_[i * bins_], n * bins_);
+            copyOut(out, &bin_count_[i * bins_ * count_bytes_], n * bins_ * count_bytes_);
         }
     }
     return bytes;
@@ -97,9 +124,21 @@ void CameraAccumulator::unpack(const std::vector<int>& tile_ids, const std::vect
             const size_t n = tile.x1 - tile.x0, i = index(tile.x0, y);
             copyIn(in, &totals_[i * Film::kTotals], n * Film::kTotals);
             copyIn(in, &bin_sum_[i * bins_], n * bins_);
-            copyIn(in, &bin_count_[i * bins_], n * bins_);
+            copyIn(in, &bin_count_[i * bins_ * count_bytes_], n * bins_ * count_bytes_);
         }
     }
+}
+
+void CameraAccumulator::addBins(int x, int y, const std::vector<int>& touched, double* pass_sum,
+                                uint32_t* pass_count) {
+    float* sum = &bin_sum_[index(x, y) * bins_];
+    uint8_t* count = &bin_count_[index(x, y) * bins_ * count_bytes_];
+    if (count_bytes_ == 1)
+        addCounts<uint8_t>(sum, count, touched, pass_sum, pass_count);
+    else if (count_bytes_ == 2)
+        addCounts<uint16_t>(sum, count, touched, pass_sum, pass_count);
+    else
+        addCounts<uint32_t>(sum, count, touched, pass_sum, pass_count);
 }
 
 Film CameraAccumulator::finish(int spp) && {
@@ -108,9 +147,17 @@ Film CameraAccumulator::finish(int spp) && {
     for (size_t i = 0; i < totals.size(); ++i)
         totals[i] = spp > 0 ? static_cast<float>(totals_[i] / spp) : 0.0f;
     std::vector<double>().swap(totals_);
-    for (size_t p = 0; p < pixels; ++p)
-        binMeansInPlace(&bin_sum_[p * bins_], &bin_count_[p * bins_], bins_);
-    std::vector<uint16_t>().swap(bin_count_);
+    for (size_t p = 0; p < pixels; ++p) {
+        float* sum = &bin_sum_[p * bins_];
+        const uint8_t* count = &bin_count_[p * bins_ * count_bytes_];
+        if (count_bytes_ == 1)
+            binMeansInPlace(sum, count, bins_);
+        else if (count_bytes_ == 2)
+            binMeansInPlace(sum, reinterpret_cast<const uint16_t*>(count), bins_);
+        else
+            binMeansInPlace(sum, reinterpret_cast<const uint32_t*>(count), bins_);
+    }
+    std::vector<uint8_t>().swap(bin_count_);
     return Film(width_, height_, binning_, std::move(totals), std::move(bin_sum_));
 }
 

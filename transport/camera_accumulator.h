@@ -3,12 +3,13 @@
 //  - per pixel, in double: the five totals' sums over the samples so far (radiance, luminance,
 //    X, Y, Z; spectral_estimator.h), so the final averages are bit for bit those of one pass;
 //  - per pixel and bin: the float sum of the spectral radiance L of the wavelength samples that
-//    fell in the bin and their count, a 16-bit integer (film.h's bin means). Each pass adds its
-//    own double sums of the bins it touched into the floats, in a fixed order. A bin whose count
-//    would pass 65535 takes no more samples (its mean stays that of the first ones; at 4 lanes
-//    and 1 nm bins over 360-830 nm that is some 7.7 million samples per pixel).
-// Memory: width * height * (5 * 8 + bins * (4 + 2)) bytes. The image is cut into 16x16 tiles,
-// numbered row by row; a pass renders any subset of them (MPI ranks own tiles by index).
+//    fell in the bin and their count (film.h's bin means). Each pass adds its own double sums of
+//    the bins it touched into the floats, in a fixed order. A count is the narrowest unsigned
+//    integer that holds every wavelength sample of the pixel (spp x lanes): 1 byte up to 255,
+//    2 up to 65535, else 4 (then a bin full at 2^32 - 1 takes no more samples).
+// Memory: width * height * (5 * 8 + bins * (4 + countBytesFor(spp x lanes))) bytes. The image is
+// cut into 16x16 tiles, numbered row by row; a pass renders any subset of them (MPI ranks own tiles
+// by index).
 #pragma once
 
 #include <cstdint>
@@ -27,19 +28,24 @@ class CameraAccumulator {
   public:
     static constexpr int kTileSize = 16;
 
-    CameraAccumulator(int width, int height, const SpectralBinning& binning);
+    // samples_per_pixel: spp x active wavelength lanes, the most samples one bin can get.
+    CameraAccumulator(int width, int height, const SpectralBinning& binning,
+                      uint64_t samples_per_pixel);
 
     int width() const { return width_; }
     int height() const { return height_; }
     const SpectralBinning& binning() const { return binning_; }
     const std::vector<ImageTile>& tiles() const { return tiles_; }
 
-    static constexpr uint32_t kMaxBinCount = 65535;
+    // Bytes per bin count for pixels of at most `samples_per_pixel` wavelength samples.
+    static int countBytesFor(uint64_t samples_per_pixel);
 
-    // Sums of pixel (x, y): totals[Film::kTotals], bin_sum[bins], bin_count[bins].
+    // Pixel (x, y)'s double totals, Film::kTotals of them.
     double* totals(int x, int y) { return &totals_[index(x, y) * Film::kTotals]; }
-    float* binSum(int x, int y) { return &bin_sum_[index(x, y) * bins_]; }
-    uint16_t* binCount(int x, int y) { return &bin_count_[index(x, y) * bins_]; }
+    // Adds one pass's bin sums and counts of pixel (x, y) for the bins in `touched` (ascending),
+    // and zeroes those entries of pass_sum and pass_count.
+    void addBins(int x, int y, const std::vector<int>& touched, double* pass_sum,
+                 uint32_t* pass_count);
 
     // The sums of the given tiles as bytes, in tile order and row by row within a tile (for
     // checkpoints and for gathering MPI ranks' tiles), and back. unpack throws std::runtime_error
@@ -58,10 +64,11 @@ class CameraAccumulator {
     int width_, height_;
     SpectralBinning binning_;
     int bins_;
+    int count_bytes_;
     std::vector<ImageTile> tiles_;
     std::vector<double> totals_;
     std::vector<float> bin_sum_;
-    std::vector<uint16_t> bin_count_;
+    std::vector<uint8_t> bin_count_;  // count_bytes_ per bin, native byte order
 };
 
 }  // namespace candela

@@ -69,17 +69,7 @@ RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera
                 }
                 // Into the float sums in a fixed order (the touched bins in ascending order).
                 std::sort(touched.begin(), touched.end());
-                float* out_sum = sums.binSum(x, y);
-                uint16_t* out_count = sums.binCount(x, y);
-                for (int b : touched) {
-                    // A full bin takes no more samples (camera_accumulator.h).
-                    if (out_count[b] + bin_count[b] <= CameraAccumulator::kMaxBinCount) {
-                        out_sum[b] = static_cast<float>(out_sum[b] + bin_sum[b]);
-                        out_count[b] = static_cast<uint16_t>(out_count[b] + bin_count[b]);
-                    }
-                    bin_sum[b] = 0;
-                    bin_count[b] = 0;
-                }
+                sums.addBins(x, y, touched, bin_sum.data(), bin_count.data());
                 touched.clear();
             }
         }
@@ -98,7 +88,8 @@ RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera
 RenderStats renderCamera(const Scene& scene, const PerspectiveCamera& camera,
                          const PathSettings& path, int spp, uint64_t seed, int threads, Film& film,
                          const ProgressCallback& progress) {
-    CameraAccumulator sums(camera.width(), camera.height(), film.binning());
+    CameraAccumulator sums(camera.width(), camera.height(), film.binning(),
+                           static_cast<uint64_t>(spp) * scene.wavelengthSampler().activeLanes());
     const RenderStats stats = renderCameraPass(scene, camera, path, spp, seed, threads, 0, spp,
                                                allTiles(sums), sums, progress);
     film = std::move(sums).finish(spp);
