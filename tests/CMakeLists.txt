@@ -26,6 +26,11 @@ foreach(lib spectral geometry materials transport picture_io scene_io validation
     if(lib MATCHES "_io$" OR lib STREQUAL "app")
       target_link_libraries(test_${lib} PRIVATE candela_test_support)
     endif()
+    # Closed forms written once, in validation/closed_forms.h, for the validation list and the
+    # transport and scene tests alike.
+    if(lib STREQUAL "transport" OR lib STREQUAL "scene_io")
+      target_link_libraries(test_${lib} PRIVATE candela_validation)
+    endif()
     target_compile_definitions(test_${lib} PRIVATE
       CANDELA_TEST_DATA_DIR="${CANDELA_TEST_DATA_DIR}"
       CANDELA_BINARY="$<TARGET_FILE:candela>"

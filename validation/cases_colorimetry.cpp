@@ -1,7 +1,7 @@
-// Colorimetry against the CIE's and the literature's published numbers (the same as
-// tests/spectral/test_colorimetry.cpp, test_cri.cpp and test_ciede2000.cpp): chromaticities of
-// the CIE illuminants (CIE 15:2004 Table T.3), Ra of F1-F12 (CIE 15:2004 Table T.8.1, integers),
-// the 34 CIEDE2000 pairs of Sharma, Wu and Dalal (2005) Table 1 (4 decimals).
+// Colorimetry against the CIE's and the literature's published numbers (as
+// tests/spectral/test_colorimetry.cpp and test_cri.cpp; the CIEDE2000 pairs only here):
+// chromaticities of the CIE illuminants (CIE 15:2004 Table T.3), Ra of F1-F12 (CIE 15:2004 Table
+// T.8.1, integers), the 34 CIEDE2000 pairs of Sharma, Wu and Dalal (2005) Table 1 (4 decimals).
 #include <string>
 
 #include "spectral/ciede2000.h"
@@ -76,25 +76,25 @@ std::vector<Case> colorimetryCases() {
     const std::string g = "colorimetry";
     std::vector<Case> cases;
     for (const Illuminant& il : kCie15Xy)
-        cases.push_back({g, std::string("CIE 1931 xy of ") + il.name,
-                         "CIE 15:2004 Table T.3 (5 decimals)", Tolerance::absolute(1e-4), true,
-                         [il](const RunContext&) {
-                             const Chromaticity xy = chromaticity(sourceXYZ(namedSpectrum(il.name)));
-                             Outcome o;
-                             o.points = {{"x", il.x, xy.x, 0}, {"y", il.y, xy.y, 0}};
-                             return o;
-                         }});
+        cases.push_back(
+            {g, std::string("CIE 1931 xy of ") + il.name, "CIE 15:2004 Table T.3 (5 decimals)",
+             Tolerance::absolute(1e-4), true, [il](const RunContext&) {
+                 const Chromaticity xy = chromaticity(sourceXYZ(namedSpectrum(il.name)));
+                 Outcome o;
+                 o.points = {{"x", il.x, xy.x, 0}, {"y", il.y, xy.y, 0}};
+                 return o;
+             }});
     for (int i = 0; i < 12; ++i) {
         std::string name = "F";
         name += std::to_string(i + 1);
         const double ra = kCie15Ra[i];
-        cases.push_back({g, "CIE 13.3 Ra of " + name,
-                         "CIE 15:2004 Table T.8.1 (integers: within 0.5)",
-                         Tolerance::absolute(0.5), true, [name, ra](const RunContext&) {
-                             Outcome o;
-                             o.summary = {"Ra", ra, colourRenderingIndex(namedSpectrum(name)).Ra, 0};
-                             return o;
-                         }});
+        cases.push_back(
+            {g, "CIE 13.3 Ra of " + name, "CIE 15:2004 Table T.8.1 (integers: within 0.5)",
+             Tolerance::absolute(0.5), true, [name, ra](const RunContext&) {
+                 Outcome o;
+                 o.summary = {"Ra", ra, colourRenderingIndex(namedSpectrum(name)).Ra, 0};
+                 return o;
+             }});
     }
     for (int i = 0; i < 34; ++i) {
         const Pair p = kSharma2005[i];

@@ -48,6 +48,7 @@
 #include "transport/ies_distribution.h"
 #include "transport/intensity_distribution.h"
 #include "transport/sensor.h"
+#include "validation/closed_forms.h"
 
 using namespace candela;
 
@@ -97,29 +98,10 @@ std::string at(const Vec3& p) {
     return buf;
 }
 
-double cornerParallel(double A, double B) {
-    const double sa = std::sqrt(1 + A * A), sb = std::sqrt(1 + B * B);
-    return (A / sa * std::atan(B / sa) + B / sb * std::atan(A / sb)) / (2 * kPi);
-}
-
-// Rectangle [x0, x1] x [z0, z1] in a plane at height h above (and parallel to) the element at the
-// origin; coordinates relative to the element.
-double factorParallel(double x0, double x1, double z0, double z1, double h) {
-    return cornerParallel(x1 / h, z1 / h) - cornerParallel(x0 / h, z1 / h) -
-           cornerParallel(x1 / h, z0 / h) + cornerParallel(x0 / h, z0 / h);
-}
-
-double cornerPerpendicular(double a, double c, double b) {
-    const double r = std::sqrt(b * b + c * c);
-    return (std::atan(a / b) - b / r * std::atan(a / r)) / (2 * kPi);
-}
-
-// Rectangle at distance b, perpendicular to the element's plane, spanning [a0, a1] along the line
-// of intersection and [c0, c1] (c0 >= 0) along the element's normal.
-double factorPerpendicular(double a0, double a1, double c0, double c1, double b) {
-    return cornerPerpendicular(a1, c1, b) - cornerPerpendicular(a0, c1, b) -
-           cornerPerpendicular(a1, c0, b) + cornerPerpendicular(a0, c0, b);
-}
+// Howell's configuration factors (validation/closed_forms.h).
+using validation::cornerParallel;
+using validation::factorParallel;
+using validation::factorPerpendicular;
 
 // Lambert's formula for a polygon seen from p with unit normal n (polygon wholly above the plane).
 double factorPolygon(const Vec3& p, const Vec3& n, const std::vector<Vec3>& vertices) {
@@ -442,37 +424,23 @@ TEST_CASE("spot light with a distribution: intensity is the product's peak, flux
 // fit within 0.42 % at 0-75 deg (checked below); the fit is not used as a reference for Candela.
 namespace {
 
-constexpr double kGlassIor = 1.52, kGlassThickness_m = 0.006;
-const double kCieGlassAbsorption_per_m = -std::log(0.95712) / kGlassThickness_m;
+constexpr double kGlassIor = validation::kCieGlassIor;
+constexpr double kGlassThickness_m = validation::kCieGlassThickness_m;
+const double kCieGlassAbsorption_per_m = validation::cieGlassAbsorption_per_m();
 constexpr double kGlazingAngles_deg[] = {0, 30, 45, 60, 75};
 
 double square(double x) { return x * x; }
 
-double paneTransmittance(double theta, double n, double sigma_per_m, double thickness_m) {
-    const double c = std::cos(theta), sin_t = std::sin(theta) / n;
-    const double cos_t = std::sqrt(1 - sin_t * sin_t);
-    const double r_s = square((c - n * cos_t) / (c + n * cos_t));
-    const double r_p = square((n * c - cos_t) / (n * c + cos_t));
-    const double tau = std::exp(-sigma_per_m * thickness_m / cos_t);
-    auto through = [tau](double r) { return square(1 - r) * tau / (1 - r * r * tau * tau); };
-    return 0.5 * (through(r_s) + through(r_p));
-}
+// Born and Wolf's pane, incoherent multiple reflections (validation/closed_forms.h).
+using validation::paneTransmittance;
 
 double cieClearGlassFit(double c) {
     return -0.028378 +
            c * (3.156075 + c * (-3.058376 + c * (-1.428919 + c * (4.014235 - 1.775827 * c))));
 }
 
-// Smooth conductor of complex index eta + i k in vacuum, unpolarised:
-//   r_s = (cos - w) / (cos + w), r_p = (N^2 cos - w) / (N^2 cos + w), w = N cos theta_t =
-//   sqrt(N^2 - sin^2 theta), the root with Re w >= 0 (the wave decays into the metal, |r| <= 1).
-// At normal incidence R = ((eta - 1)^2 + k^2) / ((eta + 1)^2 + k^2).
-double conductorReflectance(double cos_i, std::complex<double> N) {
-    const std::complex<double> w = std::sqrt(N * N - (1 - cos_i * cos_i));
-    const std::complex<double> r_s = (cos_i - w) / (cos_i + w);
-    const std::complex<double> r_p = (N * N * cos_i - w) / (N * N * cos_i + w);
-    return 0.5 * (std::norm(r_s) + std::norm(r_p));
-}
+// Fresnel reflectance of a smooth conductor (validation/closed_forms.h).
+using validation::conductorReflectance;
 
 // Elements of the form w(cos theta) cos theta_1 cos theta_2 / d^2 dA over a region in a plane at
 // distance H parallel to the receiving element: both cosines are H / d, so the integrand is
@@ -512,12 +480,8 @@ double rectangleIntegral(double x0, double x1, double z0, double z1, double H, W
     return sum * ((x1 - x0) / n / 3) * ((z1 - z0) / n / 3);
 }
 
-// Element parallel to a disk of radius a at distance H, its normal passing r from the disk's centre
-// (Howell's catalogue, planar element to parallel disk): F = a^2 / (H^2 + a^2) at r = 0.
-double factorParallelDisk(double a, double H, double r) {
-    const double h2 = H * H, r2 = r * r, a2 = a * a;
-    return 0.5 * (1 - (h2 + r2 - a2) / std::sqrt(square(h2 + r2 + a2) - 4 * r2 * a2));
-}
+// Howell's element-to-parallel-disk factor (validation/closed_forms.h).
+using validation::factorParallelDisk;
 
 const SensorResult& sensorNamed(const std::vector<SensorResult>& results, const std::string& name) {
     for (const SensorResult& r : results)

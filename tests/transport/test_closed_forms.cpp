@@ -21,16 +21,6 @@ const Material* diffuse(Scene& s, double albedo) {
     return s.addMaterial(std::make_unique<DiffuseMaterial>(Spectrum::constant(albedo), 360, 830));
 }
 
-// View factor from a differential area to a parallel rectangle a x b at distance c, the area
-// element facing it below one corner (Howell's catalogue of configuration factors, B-3):
-//   F = 1/(2 pi) [ A/sqrt(1+A^2) atan(B/sqrt(1+A^2)) + B/sqrt(1+B^2) atan(A/sqrt(1+B^2)) ],
-//   A = a/c, B = b/c.
-double cornerViewFactor(double a, double b, double c) {
-    const double A = a / c, B = b / c;
-    const double sa = std::sqrt(1 + A * A), sb = std::sqrt(1 + B * B);
-    return (A / sa * std::atan(B / sa) + B / sb * std::atan(A / sb)) / (2 * kPi);
-}
-
 SensorResult measureOne(const Scene& scene, SensorSpec spec, int spp, int max_depth = 16,
                         uint64_t seed = 1) {
     SensorSettings settings;
@@ -156,28 +146,8 @@ TEST_CASE("inverse square and cosine: a point source gives E = I cos(theta) / d^
     }
 }
 
-TEST_CASE("area source: illuminance under a Lambertian rectangle is L pi F", "[statistical]") {
-    // Rectangle 2 m x 1 m at height 1.5 m facing down, radiance 0.01 W/m2/sr/nm (flat).
-    const double a = 2.0, b = 1.0, c = 1.5, L = 0.01;
-    Scene scene(visible());
-    scene.addShape(makeRectangle({0, c, 0}, {a, 0, 0}, {0, 0, b}), nullptr,
-                   Emission{Spectrum::constant(L), false});
-    scene.commit();
-    SensorSpec s;
-    s.name = "floor";
-    s.normal = {0, 1, 0};
-    s.points = {{a / 2, 0, b / 2}, {0, 0, 0}};
-    const SensorResult r = measureOne(scene, s, 4096);
-    const double F_centre = 4 * cornerViewFactor(a / 2, b / 2, c);
-    const double F_corner = cornerViewFactor(a, b, c);
-    const double expected[2] = {L * kPi * F_centre * 470.0, L * kPi * F_corner * 470.0};
-    for (int i = 0; i < 2; ++i) {
-        INFO("point " << i << " E = " << r.radiometric[i] << " +- " << r.radiometric_stderr[i]
-                      << " expected " << expected[i]);
-        CHECK(std::abs(r.radiometric[i] - expected[i]) < 4 * r.radiometric_stderr[i]);
-        CHECK(r.radiometric_stderr[i] < 0.02 * expected[i]);
-    }
-}
+// The illuminance under a Lambertian rectangle (L pi F, Howell's factor) is a case of the
+// validation list ("view factor", validation/cases_radiometry.cpp), run by tests/validation.
 
 TEST_CASE("integrating sphere: E = flux / (4 pi R^2 (1 - rho)) on the wall", "[statistical]") {
     // All interreflections: E_total = E_direct + rho E_total (uniform wall radiance rho E / pi).

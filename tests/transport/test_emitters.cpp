@@ -10,6 +10,7 @@
 #include "transport/path_tracer.h"
 #include "transport/scene.h"
 #include "transport/sensor.h"
+#include "validation/closed_forms.h"
 
 using namespace candela;
 using candela::test::Estimate;
@@ -51,11 +52,9 @@ bool within4Sigma(const Estimate& e, double expected) {
 }
 
 // View factor from a differential area to a parallel rectangle a x b at distance c, the area
-// element below one corner (Howell's catalogue of configuration factors, B-3).
+// element below one corner (Howell's B-3, validation/closed_forms.h).
 double cornerViewFactor(double a, double b, double c) {
-    const double A = a / c, B = b / c;
-    const double sa = std::sqrt(1 + A * A), sb = std::sqrt(1 + B * B);
-    return (A / sa * std::atan(B / sa) + B / sb * std::atan(A / sb)) / (2 * kPi);
+    return validation::cornerParallel(a / c, b / c);
 }
 
 Vec3 tilted(double theta_deg) {
