@@ -14,6 +14,7 @@
 #include "scene_io/load_warnings.h"
 #include "scene_io/pbrt_scene.h"
 #include "scene_io/scene_context.h"
+#include "scene_io/scene_environment.h"
 #include "scene_io/scene_materials.h"
 #include "scene_io/scene_meshes.h"
 #include "spectral/error.h"
@@ -416,9 +417,11 @@ class Loader {
                 lightAmountSpectrum(ctx_, shape, RadiometricQuantity::Radiance, a,
                                     at.key("radiance"), lo, hi, options_.override_spectrum);
             out_.scene->addLight(std::make_unique<DomeLight>(s, lo, hi));
+        } else if (type == "environment") {
+            out_.scene->addLight(parseEnvironmentLight(ctx_, v, at, lo, hi));
         } else {
-            ctx_.fail(at.key("type"),
-                      "unknown light type \"" + type + "\" (known: point, spot, distant, dome)");
+            ctx_.fail(at.key("type"), "unknown light type \"" + type +
+                                          "\" (known: point, spot, distant, dome, environment)");
         }
     }
 

@@ -186,10 +186,17 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
         ++t_rays_traced;
         logClosest(ray);
         if (!scene_.embree().intersect(ray, &hit)) {
-            // Domes are never light-sampled (DomeLight::pdf is 0): escaping rays count fully. A ray
+            // Domes are never light-sampled (DomeLight::pdf is 0): escaping rays count fully.
+            // Environment maps are, so an escaped ray takes its MIS weight against them. A ray
             // that escapes from inside an absorbing medium (a leak in a closed mesh) is absorbed.
             if (medium) return L;
             for (const DomeLight* dome : scene_.domes()) L += beta * dome->radiance(wl);
+            for (const EnvironmentLight* env : scene_.environments()) {
+                const double w = have_prev && !prev_specular
+                                     ? powerHeuristic(prev_pdf, env->pdf(ray.direction))
+                                     : 1.0;
+                L += beta * env->radiance(ray.direction, wl) * static_cast<float>(w);
+            }
             return L;
         }
         const Scene::ShapeEntry& entry = scene_.shape(hit.shape_id);

@@ -31,6 +31,8 @@ unsigned Scene::addShape(std::unique_ptr<Shape> shape, const Material* material,
 
 void Scene::addLight(std::unique_ptr<Light> light) {
     if (auto* dome = dynamic_cast<const DomeLight*>(light.get())) domes_.push_back(dome);
+    if (auto* env = dynamic_cast<const EnvironmentLight*>(light.get()))
+        environments_.push_back(env);
     lights_.push_back(std::move(light));
 }
 

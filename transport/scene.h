@@ -11,6 +11,7 @@
 #include "geometry/shape.h"
 #include "materials/material.h"
 #include "spectral/wavelength_sampler.h"
+#include "transport/environment_light.h"
 #include "transport/light.h"
 
 namespace candela {
@@ -48,6 +49,7 @@ class Scene {
     size_t shapeCount() const { return shapes_.size(); }
     const std::vector<std::unique_ptr<Light>>& lights() const { return lights_; }
     const std::vector<const DomeLight*>& domes() const { return domes_; }
+    const std::vector<const EnvironmentLight*>& environments() const { return environments_; }
     const WavelengthSampler& wavelengthSampler() const { return sampler_; }
     // True if some shape's material lets shadow rays through (thin_dielectric panes).
     bool hasPanes() const { return has_panes_; }
@@ -61,6 +63,7 @@ class Scene {
     std::vector<ShapeEntry> shapes_;
     std::vector<std::unique_ptr<Light>> lights_;
     std::vector<const DomeLight*> domes_;
+    std::vector<const EnvironmentLight*> environments_;
     bool has_panes_ = false;
 };
 

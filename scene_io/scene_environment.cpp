@@ -1,0 +1,146 @@
+#include "scene_io/scene_environment.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "picture_io/image_file.h"
+#include "scene_io/scene_spectra.h"
+#include "spectral/amount.h"
+#include "spectral/color_encoding.h"
+#include "spectral/error.h"
+#include "spectral/named_spectra.h"
+
+namespace candela {
+
+using nlohmann::json;
+
+EnvironmentImage readEnvironmentImage(const std::string& path) {
+    ImageFile file = readImageFile(path);
+    const bool encoded = file.sample_type == "uint8" || file.sample_type == "uint16";
+    EnvironmentImage im;
+    im.width = file.width, im.height = file.height;
+    im.rgb.resize(static_cast<size_t>(file.width) * file.height * 3);
+    const size_t n = static_cast<size_t>(file.width) * file.height;
+    for (size_t p = 0; p < n; ++p)
+        for (int c = 0; c < 3; ++c) {
+            const float v = file.rgba[p * 4 + c];
+            im.rgb[p * 3 + c] =
+                encoded ? static_cast<float>(transferToLinear(TransferFunction::Srgb, v)) : v;
+        }
+    return im;
+}
+
+namespace {
+
+// The frame from "matrix": rows as written, world = M m; its columns are the map's axes.
+EnvironmentFrame frameFromMatrix(const SceneContext& ctx, const json& v, const JsonLoc& at) {
+    if (!v.is_array() || v.size() != 3) ctx.fail(at, "expected 3 rows of 3 numbers");
+    double m[3][3];
+    for (int r = 0; r < 3; ++r) {
+        const Vec3 row = ctx.vec3(v[r], at.index(r));
+        m[r][0] = row.x, m[r][1] = row.y, m[r][2] = row.z;
+    }
+    const Vec3 c[3] = {{m[0][0], m[1][0], m[2][0]},
+                       {m[0][1], m[1][1], m[2][1]},
+                       {m[0][2], m[1][2], m[2][2]}};
+    const double det = dot(c[0], cross(c[1], c[2]));
+    const double s2 = std::pow(std::abs(det), 2.0 / 3.0);
+    bool ok = std::abs(det) > 0 && std::isfinite(det);
+    for (int i = 0; ok && i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (std::abs(dot(c[i], c[j]) / s2 - (i == j ? 1.0 : 0.0)) > 1e-6) ok = false;
+    if (!ok)
+        ctx.fail(at, "must be a rotation (optionally mirrored and uniformly scaled): its "
+                     "columns orthogonal and of one length");
+    const double s = std::sqrt(s2);
+    EnvironmentFrame f;
+    f.x = c[0] / s, f.y = c[1] / s, f.z = c[2] / s;
+    return f;
+}
+
+}  // namespace
+
+std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx, const json& v,
+                                                        const JsonLoc& at, double lo, double hi) {
+    ctx.checkKeys(v, at,
+                  {"type", "file", "mapping", "up", "rotate_deg", "matrix", "radiance",
+                   "illuminance"});
+    const JsonLoc file_at = at.key("file");
+    const std::string file = ctx.string(ctx.require(v, at, "file"), file_at);
+    EnvironmentMapping mapping = EnvironmentMapping::LatLong;
+    if (auto* m = ctx.find(v, "mapping")) {
+        const std::string name = ctx.string(*m, at.key("mapping"));
+        if (name == "equal_area")
+            mapping = EnvironmentMapping::EqualArea;
+        else if (name != "latlong")
+            ctx.fail(at.key("mapping"),
+                     "unknown mapping \"" + name + "\" (known: latlong, equal_area)");
+    }
+    EnvironmentFrame frame;
+    if (auto* m = ctx.find(v, "matrix")) {
+        for (const char* k : {"up", "rotate_deg"})
+            if (v.contains(k))
+                ctx.fail(at.key(k), std::string("give either matrix or up/rotate_deg, not both"));
+        frame = frameFromMatrix(ctx, *m, at.key("matrix"));
+    } else {
+        const Vec3 up = ctx.find(v, "up") ? ctx.direction(v["up"], at.key("up")) : Vec3(0, 1, 0);
+        const double rotate =
+            ctx.find(v, "rotate_deg") ? ctx.number(v["rotate_deg"], at.key("rotate_deg")) : 0.0;
+        frame = environmentFrameFromUp(up, rotate);
+    }
+
+    // Amount key first (cheap checks before the image is read).
+    const bool by_radiance = v.contains("radiance");
+    if (by_radiance == v.contains("illuminance"))
+        ctx.fail(by_radiance ? at.key("illuminance") : at,
+                 "needs exactly one amount key: radiance or illuminance");
+    const char* key = by_radiance ? "radiance" : "illuminance";
+    const RadiometricQuantity q =
+        by_radiance ? RadiometricQuantity::Radiance : RadiometricQuantity::Irradiance;
+    const Amount amount = parseAmount(ctx, v[key], at.key(key), q);
+    if (!by_radiance && unitKind(q, amount.unit) == UnitKind::Spectral)
+        ctx.fail(at.key(key).key("unit"), "illuminance of a map takes lx or W/m2");
+
+    const std::string path = ctx.resolvePath(file);
+    EnvironmentImage image;
+    try {
+        image = readEnvironmentImage(path);
+    } catch (const InputError& e) {
+        ctx.fail(file_at, e.what());
+    }
+    if (mapping == EnvironmentMapping::EqualArea && image.width != image.height) {
+        std::ostringstream m;
+        m << "\"" << file << "\" is " << image.width << " x " << image.height
+          << " pixels; an equal_area map must be square";
+        ctx.fail(at.key("mapping"), m.str());
+    }
+    for (size_t i = 0; i < image.rgb.size(); ++i)
+        if (!(image.rgb[i] >= 0) || !std::isfinite(image.rgb[i])) {
+            const size_t p = i / 3;
+            std::ostringstream m;
+            m << "\"" << file << "\": pixel (" << p % image.width << ", " << p / image.width
+              << ") has " << "RGB"[i % 3] << " = " << image.rgb[i]
+              << "; an environment map needs finite values >= 0";
+            ctx.fail(file_at, m.str());
+        }
+
+    double factor = 0;  // k: a pixel of rgb (1, 1, 1) radiates k D65 W/m2/sr/nm
+    try {
+        if (by_radiance) {
+            factor = amountScaleFactor(namedSpectrum("D65"), q, amount, lo, hi);
+        } else {
+            const EnvironmentIlluminance e = environmentUpperIlluminance(image, mapping, lo, hi);
+            const bool lux = unitKind(q, amount.unit) == UnitKind::Photometric;
+            const double per_unit = lux ? e.photometric_lx : e.radiometric_W_m2;
+            if (!(per_unit > 0))
+                ctx.fail(at.key(key), "the map is black above its horizon (about up), so no "
+                                      "scale gives it an illuminance");
+            factor = amount.value / per_unit;
+        }
+    } catch (const InputError& e) {
+        ctx.fail(at.key(key), e.what());
+    }
+    return std::make_unique<EnvironmentLight>(std::move(image), mapping, frame, factor, lo, hi);
+}
+
+}  // namespace candela
