@@ -42,9 +42,10 @@ TEST_CASE("piecewise-constant 2D: cells drawn in proportion to their weights", "
         ++dof;
     }
     CHECK(integral == Approx(1.0).epsilon(1e-12));
-    // 1 - P(chi2 < x) = 1e-4 for dof = 26 at x = 59.3 (chi-square table).
-    CHECK(dof == 26);
-    CHECK(chi2 < 59.3);
+    // 26 non-zero cells (i % 4 == 0 are empty). 1 - P(chi2 < x) = 1e-4 for dof = 25 at
+    // x = 60.14 (chi-square upper quantile).
+    CHECK(dof == 25);
+    CHECK(chi2 < 60.14);
 }
 
 TEST_CASE("piecewise-constant 2D: positions inside a cell are uniform", "[statistical]") {

@@ -58,7 +58,7 @@ Est irradiance(const Scene& scene, const Vec3& p, const Vec3& n, int spp, uint64
     const SampledWavelengths wl = SampledWavelengths::fixed(kLambda_nm);
     return meanOf(spp, [&](int k) {
         auto rng = Sampler::independent(seed, 0, static_cast<uint64_t>(k));
-        return static_cast<double>(tracer.irradiance(p, normalize(n), wl, rng)[0]);
+        return static_cast<double>(tracer.irradiance(p, normalize(n), wl, rng, false)[0]);
     });
 }
 
@@ -78,18 +78,18 @@ TEST_CASE("environment frame: documented directions of the latlong image", "[ana
     CHECK(pixelValue({1, 0.2, 0.1}) == Approx(1 * 8 + 2 + 1));   // +x: column 2 of 8
     CHECK(pixelValue({-0.1, 0.2, 1}) == Approx(1 * 8 + 4 + 1));  // +z: column 4
     CHECK(pixelValue({-1, 0.2, -0.1}) == Approx(1 * 8 + 6 + 1)); // -x: column 6
-    CHECK(pixelValue({0.1, 1, -0.1}) == Approx(0 * 8 + 0 + 1));  // near +y: top row
-    CHECK(pixelValue({0.1, -1, -0.1}) == Approx(3 * 8 + 0 + 1)); // near -y: bottom row
-    // rotate_deg = 90 turns the map counter-clockwise seen from above: column 0 now at -x...
-    // -z rotated by +90 deg about +y is -x.
+    CHECK(pixelValue({0.01, 1, -0.1}) == Approx(0 * 8 + 0 + 1));  // near +y: top row
+    CHECK(pixelValue({0.01, -1, -0.1}) == Approx(3 * 8 + 0 + 1));  // near -y: bottom row
+    // rotate_deg = 90 turns the map counter-clockwise seen from above: -z rotated by +90 deg
+    // about +y is -x, so column 0 now starts at -x and runs clockwise, toward -z.
     const auto turned = makeEnv(greyImage(8, 4, [](int x, int y) { return float(y * 8 + x + 1); }),
                                 EnvironmentMapping::LatLong, environmentFrameFromUp({0, 1, 0}, 90),
                                 1.0);
-    CHECK(turned->radiance(normalize(Vec3(-1, 0.2, 0.1)), wl)[0] == Approx(1 * 8 + 0 + 1));
-    // up +z: the left edge is -x, the top row +z.
+    CHECK(turned->radiance(normalize(Vec3(-1, 0.2, -0.1)), wl)[0] == Approx(1 * 8 + 0 + 1));
+    // up +z: the left edge is -x, a quarter across +y (clockwise seen from +z), the top row +z.
     const auto zup = makeEnv(greyImage(8, 4, [](int x, int y) { return float(y * 8 + x + 1); }),
                              EnvironmentMapping::LatLong, environmentFrameFromUp({0, 0, 1}, 0), 1.0);
-    CHECK(zup->radiance(normalize(Vec3(-1, -0.1, 0.2)), wl)[0] == Approx(1 * 8 + 0 + 1));
+    CHECK(zup->radiance(normalize(Vec3(-1, 0.1, 0.2)), wl)[0] == Approx(1 * 8 + 0 + 1));
     CHECK(zup->radiance(normalize(Vec3(0.1, 1, 0.2)), wl)[0] == Approx(1 * 8 + 2 + 1));
 }
 
