@@ -64,7 +64,7 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
                                                         const JsonLoc& at, double lo, double hi) {
     ctx.checkKeys(v, at,
                   {"type", "file", "mapping", "up", "rotate_deg", "matrix", "radiance",
-                   "illuminance"});
+                   "illuminance", "clamp_negative"});
     const JsonLoc file_at = at.key("file");
     const std::string file = ctx.string(ctx.require(v, at, "file"), file_at);
     EnvironmentMapping mapping = EnvironmentMapping::LatLong;
@@ -114,15 +114,20 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
           << " pixels; an equal_area map must be square";
         ctx.fail(at.key("mapping"), m.str());
     }
-    for (size_t i = 0; i < image.rgb.size(); ++i)
+    const bool clamp_negative =
+        ctx.find(v, "clamp_negative") && ctx.boolean(v["clamp_negative"], at.key("clamp_negative"));
+    for (size_t i = 0; i < image.rgb.size(); ++i) {
+        if (clamp_negative && image.rgb[i] < 0) image.rgb[i] = 0;
         if (!(image.rgb[i] >= 0) || !std::isfinite(image.rgb[i])) {
             const size_t p = i / 3;
             std::ostringstream m;
             m << "\"" << file << "\": pixel (" << p % image.width << ", " << p / image.width
               << ") has " << "RGB"[i % 3] << " = " << image.rgb[i]
-              << "; an environment map needs finite values >= 0";
+              << "; an environment map needs finite values >= 0"
+              << (clamp_negative ? "" : " (\"clamp_negative\": true reads negative ones as 0)");
             ctx.fail(file_at, m.str());
         }
+    }
 
     double factor = 0;  // k: a pixel of rgb (1, 1, 1) radiates k D65 W/m2/sr/nm
     try {

@@ -13,6 +13,8 @@
 // - radiance: what a pixel of rgb (1, 1, 1) reads (its spectrum is D65's shape); illuminance:
 //   the illuminance the map's upper hemisphere (about up) gives a plane facing up, as pbrt-v4's
 //   infinite light `illuminance` means. Exactly one of the two.
+// - clamp_negative (default false): negative pixel values read as 0 instead of being an error,
+//   as pbrt-v4 clamps them (the pbrt importer sets it); NaN and infinity are always errors.
 // Errors (InputError with file, key and line): unreadable image, a non-square equal_area image,
 // negative or non-finite pixels, a bad amount, a black upper hemisphere under `illuminance`.
 #pragma once

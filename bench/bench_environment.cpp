@@ -1,0 +1,112 @@
+// What an image environment light costs (transport/environment_light.h,
+// scene_io/scene_environment.h): the RGB illuminant table fitted once per process, loading a
+// latlong HDRI of 4096 x 2048 float pixels (read, validate, sampling distribution; with
+// `illuminance` also the upper-hemisphere integral), and the per-call cost of radiance lookups
+// and light samples. Never asserted anywhere.
+//
+//   build/bench/bench_environment [--width N]   (height N / 2; default 4096)
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "picture_io/spectral_exr.h"
+#include "scene_io/scene_environment.h"
+#include "scene_io/scene_loader.h"
+#include "spectral/rgb_illuminant_table.h"
+#include "spectral/wavelength_sampler.h"
+
+using namespace candela;
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+namespace {
+
+double seconds(Clock::time_point a) {
+    return std::chrono::duration<double>(Clock::now() - a).count();
+}
+
+uint64_t g_state = 0x9E3779B97F4A7C15ull;
+double uniform() {
+    uint64_t z = (g_state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int width = 4096;
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::strcmp(argv[i], "--width") == 0) width = std::atoi(argv[i + 1]);
+    const int height = width / 2;
+
+    auto t = Clock::now();
+    const RgbIlluminantTable& table = RgbIlluminantTable::instance();
+    std::printf("RGB illuminant table: %d fits in %.3f s\n", table.nodeCount(), seconds(t));
+
+    // A sky of every colour (noise on a gradient) with a sun: millions of distinct colours.
+    const fs::path dir = fs::temp_directory_path() / "candela-bench-environment";
+    fs::create_directories(dir);
+    const std::string exr = (dir / "sky.exr").string();
+    {
+        std::vector<ImagePlane> planes = {{"R", "", {}}, {"G", "", {}}, {"B", "", {}}};
+        for (auto& p : planes) p.values.resize(static_cast<size_t>(width) * height);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const size_t i = static_cast<size_t>(y) * width + x;
+                const double sky = y < height / 2 ? 1.0 + 0.5 * uniform() : 0.2 * uniform();
+                const bool sun = std::abs(x - width / 3) < 3 && std::abs(y - height / 5) < 3;
+                planes[0].values[i] = static_cast<float>(sun ? 5e4 : 0.6 * sky * uniform());
+                planes[1].values[i] = static_cast<float>(sun ? 4.6e4 : 0.8 * sky * uniform());
+                planes[2].values[i] = static_cast<float>(sun ? 4e4 : sky * uniform());
+            }
+        writePlanesExr(exr, width, height, planes, {}, true);
+    }
+    std::printf("map: %d x %d float RGB OpenEXR, %.1f MB\n", width, height,
+                fs::file_size(exr) / 1e6);
+
+    t = Clock::now();
+    EnvironmentImage image = readEnvironmentImage(exr);
+    std::printf("  read (OpenImageIO):                 %.3f s\n", seconds(t));
+    t = Clock::now();
+    const EnvironmentIlluminance e =
+        environmentUpperIlluminance(image, EnvironmentMapping::LatLong, 360, 830);
+    std::printf("  upper-hemisphere illuminance:       %.3f s (%.4g lx per unit)\n", seconds(t),
+                e.photometric_lx);
+    t = Clock::now();
+    const EnvironmentLight light(std::move(image), EnvironmentMapping::LatLong,
+                                 environmentFrameFromUp({0, 1, 0}, 0), 1.0, 360, 830);
+    std::printf("  light (checks + sampling tables):   %.3f s\n", seconds(t));
+
+    for (const char* amount : {R"("radiance": {"value": 1000, "unit": "cd/m2"})",
+                               R"("illuminance": {"value": 20000, "unit": "lx"})"}) {
+        const std::string text = R"({"format": "candela/1", "lights": [{"type": "environment",
+          "file": ")" + exr + "\", " + amount + "}]}";
+        t = Clock::now();
+        const LoadedScene s = loadSceneFromText(text, "bench.json", dir.string());
+        std::printf("whole scene load with %.11s:    %.3f s\n", amount + 1, seconds(t));
+    }
+
+    const WavelengthSampler ws(360, 830, 4);
+    const SampledWavelengths wl = ws.sample(0.37);
+    const int n = 2000000;
+    double sink = 0;
+    t = Clock::now();
+    for (int i = 0; i < n; ++i) {
+        const double z = 2 * uniform() - 1, phi = 2 * M_PI * uniform(), r = std::sqrt(1 - z * z);
+        sink += light.radiance({r * std::cos(phi), z, r * std::sin(phi)}, wl)[0];
+    }
+    std::printf("radiance lookup (4 wavelengths):      %.0f ns\n", seconds(t) / n * 1e9);
+    t = Clock::now();
+    for (int i = 0; i < n; ++i)
+        sink += light.sample({0, 0, 0}, {0, 1, 0}, wl, uniform(), uniform()).pdf;
+    std::printf("light sample (pixel, direction, pdf): %.0f ns\n", seconds(t) / n * 1e9);
+    std::printf("(checksum %g)\n", sink);
+    fs::remove_all(dir);
+    return 0;
+}
