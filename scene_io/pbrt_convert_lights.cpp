@@ -1,10 +1,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/equal_area_sphere.h"
 #include "scene_io/goniometric_image.h"
 #include "scene_io/pbrt_converter.h"
+#include "scene_io/scene_environment.h"
 #include "spectral/constants.h"
 #include "spectral/error.h"
+#include "spectral/rgb_colorspace.h"
 
 namespace candela::pbrt_import {
 
@@ -62,17 +65,16 @@ void Converter::light(const PbrtStatement& st) {
              {"irradiance", {{"value", num(scale * f * (e > 0 ? e : 1.0))}, {"unit", "lx"}}}};
     } else if (type == "infinite") {
         if (p.find("filename") && !p.getString("filename", "").empty()) {
-            unsupported("image infinite", st.loc,
-                        "LightSource \"infinite\" with an image (no environment maps in Candela)");
-            return;
+            l = imageInfiniteLight(p, st, scale);
+        } else {
+            if (p.find("portal")) unsupported("portal", st.loc, "infinite light portal");
+            json s = lightSpectrum(p, "L", &f);
+            const double e = p.getFloat("illuminance", -1);
+            l = {{"type", "dome"},
+                 {"spectrum", s},
+                 {"radiance",
+                  {{"value", num(scale * f * (e > 0 ? e / kPi : 1.0))}, {"unit", "cd/m2"}}}};
         }
-        if (p.find("portal")) unsupported("portal", st.loc, "infinite light portal");
-        json s = lightSpectrum(p, "L", &f);
-        const double e = p.getFloat("illuminance", -1);
-        l = {
-            {"type", "dome"},
-            {"spectrum", s},
-            {"radiance", {{"value", num(scale * f * (e > 0 ? e / kPi : 1.0))}, {"unit", "cd/m2"}}}};
     } else if (type == "goniometric") {
         l = goniometric(p, st, scale);
     } else {
@@ -146,6 +148,73 @@ json Converter::goniometric(Params& p, const PbrtStatement& st, double scale) {
               {"x_axis", vec(x)},
               {"y_axis", vec(y)}}},
             {"intensity", {{"value", num(cd)}, {"unit", "cd"}}}};
+}
+
+// pbrt-v4's ImageInfiniteLight (lights.cpp, LightBase::Create "infinite" and ImageLe): an
+// equal-area square image of RGB (its colour space taken as sRGB), each pixel's radiance
+// scale' x RGBIlluminantSpectrum(rgb clamped at 0), nearest lookup, direction in the light's
+// frame w_light = normalize(renderFromLight^-1 w). scale' = scale / SpectrumToPhotometric(D65),
+// so rgb (1, 1, 1) has int ybar L = scale "nits" = Candela's `radiance` in cd/m2 (pbrt_scene.h);
+// with "illuminance" E_v, scale' *= E_v / k_e where pbrt sums over the pixel centres with
+// w.z > 0: k_e = 2 pi / (width height) sum_pixels sum_c rgb_c lum_c w.z, lum the colour space's
+// luminance row (unclamped values). Reproduced as written: each pixel subtends 4 pi / (width
+// height), so a map's true upper-hemisphere illuminance is twice that k_e and the imported light,
+// as pbrt-v4 renders it, gives 2 E_v on a plane facing the light's +z (README).
+json Converter::imageInfiniteLight(Params& p, const PbrtStatement& st, double scale) {
+    const std::string file = p.getString("filename", "");
+    if (p.find("L"))
+        fail(st.loc, p.what() +
+                         ": can't specify both emission \"L\" and \"filename\" (as "
+                         "pbrt-v4)");
+    if (p.find("portal"))
+        unsupported("portal", st.loc,
+                    "infinite light portal (the image lights the scene from every direction)");
+    const double e_v = p.getFloat("illuminance", -1);
+    const std::string path = resolveFile(file, st.loc);
+    EnvironmentImage image;
+    try {
+        image = readEnvironmentImage(path);
+    } catch (const std::exception& e) {
+        fail(st.loc, p.what() + ": cannot read image \"" + file + "\": " + e.what());
+    }
+    if (image.width != image.height)
+        fail(st.loc, p.what() + ": image \"" + file + "\" is " + std::to_string(image.width) +
+                         " x " + std::to_string(image.height) +
+                         " pixels; pbrt-v4 needs a square equal-area image");
+    for (float v : image.rgb)
+        if (!std::isfinite(v))
+            fail(st.loc, p.what() + ": image \"" + file +
+                             "\" has infinite or not-a-number pixels (pbrt-v4 rejects them)");
+    double radiance_nits = scale;
+    if (e_v > 0) {
+        const Mat3& m = rec709().rgb_to_xyz;
+        const double lum[3] = {m.m[1][0], m.m[1][1], m.m[1][2]};
+        double k_e = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const Vec3 w = equalAreaSquareToSphere(
+                    SquarePoint{(x + 0.5) / image.width, (y + 0.5) / image.height});
+                if (w.z <= 0) continue;
+                const float* rgb = image.at(x, y);
+                for (int c = 0; c < 3; ++c) k_e += rgb[c] * lum[c] * w.z;
+            }
+        k_e *= 2 * kPi / (static_cast<double>(image.width) * image.height);
+        if (!(k_e > 0))
+            fail(st.loc, p.what() +
+                             ": \"illuminance\" with an image that is black above its "
+                             "horizon (+z)");
+        radiance_nits *= e_v / k_e;
+    }
+    const PbrtMatrix& c = gs_.ctm;
+    json matrix = json::array();
+    for (int r = 0; r < 3; ++r)
+        matrix.push_back(json::array({num(c.m[r][0]), num(c.m[r][1]), num(c.m[r][2])}));
+    return {{"type", "environment"},
+            {"file", relativePath(path)},
+            {"mapping", "equal_area"},
+            {"matrix", matrix},
+            {"clamp_negative", true},  // pbrt-v4's ClampZero(rgb) in ImageLe
+            {"radiance", {{"value", num(radiance_nits)}, {"unit", "cd/m2"}}}};
 }
 
 // The area light's emission for a pbrt shape of area A (per triangle for meshes; NaN: not

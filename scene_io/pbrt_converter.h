@@ -219,6 +219,7 @@ class Converter {
 
     // lights (pbrt_convert_lights.cpp)
     json lightSpectrum(Params& p, const char* name, double* factor);
+    json imageInfiniteLight(Params& p, const PbrtStatement& st, double scale);
     void light(const PbrtStatement& st);
     json goniometric(Params& p, const PbrtStatement& st, double scale);
     std::optional<json> emission(const GraphicsState& g, double area_m2);

@@ -1,0 +1,196 @@
+// pbrt-v4's image infinite light (LightSource "infinite" "string filename") imported as an
+// equal-area environment light: the JSON it becomes, its errors, and twin renders whose mean
+// luminance is derived by hand from pbrt-v4's source (src/pbrt/lights.cpp, LightBase::Create
+// "infinite", ImageInfiniteLight::ImageLe; the derivation is in each test).
+//
+// The map: a 64 x 64 equal-area square (pbrt-v4's EqualAreaSquareToSphere; geometry/
+// equal_area_sphere.h) that is rgb (1, 1, 1) at the pixels whose centre has z > 0 -- the inner
+// diamond |2u - 1| + |2v - 1| < 1 of the square -- black where z < 0, and 1/2 at the pixels the
+// equator (the diamond's edge, along pixel diagonals) cuts in half: a sky of uniform radiance
+// over the light's upper hemisphere, to second order in the pixel size.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "scene_io/pbrt_scene.h"
+#include "scene_io/scene_loader.h"
+#include "spectral/error.h"
+#include "support/exr_test_writer.h"
+#include "transport/renderer.h"
+
+using namespace candela;
+using Catch::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path& dir() {
+    static const fs::path d = [] {
+        fs::path p = fs::temp_directory_path() / "candela-test-pbrt-environment";
+        fs::create_directories(p);
+        auto write = [&](const std::string& name, int w, int h) {
+            ExrTestPart part;
+            part.width = w, part.height = h;
+            part.channels = {{"R", {}}, {"G", {}}, {"B", {}}};
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const double a = 2 * (x + 0.5) / w - 1, b = 2 * (y + 0.5) / h - 1;
+                    // The equator |a| + |b| = 1 runs along pixel diagonals, through the
+                    // centres of the pixels it halves: those get 1/2.
+                    const double d = std::abs(a) + std::abs(b) - 1;
+                    const float v = std::abs(d) < 1e-9 ? 0.5f : (d < 0 ? 1.0f : 0.0f);
+                    for (auto& c : part.channels) c.values.push_back(v);
+                }
+            writeTestExr((p / name).string(), {part});
+        };
+        write("sky_ea.exr", 64, 64);
+        write("wide.exr", 64, 32);
+        return p;
+    }();
+    return d;
+}
+
+PbrtImport importText(const std::string& text, bool strict = false) {
+    PbrtImportOptions o;
+    o.strict = strict;
+    return importPbrtText(text, "test.pbrt", dir().string(), o);
+}
+
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+// Mean luminance (cd/m2) of the picture and its standard error from the pixel scatter.
+struct Mean {
+    double mean = 0, standard_error = 0;
+};
+Mean renderMean(const std::string& text, int spp) {
+    const PbrtImport imported = importText(text);
+    const LoadedScene s = loadSceneFromDocument(imported.document(), dir().string());
+    const CameraSpec& c = *s.camera;
+    const PerspectiveCamera camera(c.from, c.to, c.up, c.fov_deg, c.width, c.height);
+    const SpectralEstimator estimator(s.spectral.min_nm, s.spectral.max_nm, 10);
+    Film film(c.width, c.height, estimator);
+    PathSettings path;
+    path.max_depth = s.max_depth;
+    path.sampler = s.sampler;
+    renderCamera(*s.scene, camera, path, spp, 1, 0, film);
+    double sum = 0, sum2 = 0;
+    const int n = c.width * c.height;
+    for (int y = 0; y < c.height; ++y)
+        for (int x = 0; x < c.width; ++x) {
+            const double v = film.value(x, y, SpectralEstimator::kPhotometric);
+            sum += v, sum2 += v * v;
+        }
+    Mean m;
+    m.mean = sum / n;
+    m.standard_error = std::sqrt(std::max(0.0, sum2 / n - m.mean * m.mean) / (n - 1));
+    return m;
+}
+
+// A matte quad of reflectance 0.5 at y = 0 filling the picture (100 m wide, seen from 1 m above
+// with a 30 deg fov), under `light`.
+std::string quadScene(const std::string& light) {
+    return "LookAt 0 1 0  0 0 0  0 0 1\nCamera \"perspective\" \"float fov\" 30\n"
+           "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\nWorldBegin\n"
+           "AttributeBegin\n" + light + "AttributeEnd\n"
+           "Material \"diffuse\" \"rgb reflectance\" [0.5 0.5 0.5]\n"
+           "Shape \"bilinearmesh\" \"point3 P\" [-50 0 -50  50 0 -50  -50 0 50  50 0 50]\n";
+}
+
+void checkTwin(const std::string& light, double expected_cd_m2) {
+    const Mean m = renderMean(quadScene(light), 128);
+    INFO("expected " << expected_cd_m2 << " cd/m2, Candela " << m.mean << " +- "
+                     << m.standard_error);
+    CHECK(std::abs(m.mean - expected_cd_m2) < 0.02 * expected_cd_m2);
+    CHECK(m.standard_error < 0.005 * expected_cd_m2);
+}
+
+}  // namespace
+
+TEST_CASE("pbrt import: an image infinite light becomes an equal-area environment light",
+          "[pbrt]") {
+    const PbrtImport got = importText(
+        "WorldBegin\nRotate -90 1 0 0\n"
+        "LightSource \"infinite\" \"string filename\" \"sky_ea.exr\" \"float scale\" 3\n");
+    REQUIRE(got.scene["lights"].size() == 1);
+    const auto& l = got.scene["lights"][0];
+    CHECK(l["type"] == "environment");
+    CHECK(l["mapping"] == "equal_area");
+    CHECK(l["file"] == "sky_ea.exr");
+    CHECK(l["clamp_negative"] == true);
+    // No illuminance: rgb (1,1,1) has int ybar L = scale "nits" = 3 cd/m2.
+    CHECK(l["radiance"]["value"].get<double>() == Approx(3));
+    CHECK(l["radiance"]["unit"] == "cd/m2");
+    // Rotate -90 about x: light +z -> world +y, +y -> world -z (rows of the CTM's linear part).
+    const auto& m = l["matrix"];
+    CHECK(m[0][0].get<double>() == Approx(1));
+    CHECK(m[1][2].get<double>() == Approx(1));
+    CHECK(m[2][1].get<double>() == Approx(-1));
+    CHECK(std::abs(m[1][1].get<double>()) < 1e-12);
+    CHECK(got.warnings.empty());
+}
+
+TEST_CASE("pbrt import: image infinite light errors and the unsupported portal", "[pbrt]") {
+    CHECK_THAT(errorOf([] {
+                   importText("WorldBegin\n\nLightSource \"infinite\" \"string filename\" "
+                              "\"wide.exr\"\n");
+               }),
+               Contains("test.pbrt:3") && Contains("square"));
+    CHECK_THAT(errorOf([] {
+                   importText("WorldBegin\nLightSource \"infinite\" \"string filename\" "
+                              "\"missing.exr\"\n");
+               }),
+               Contains("test.pbrt:2") && Contains("missing.exr"));
+    CHECK_THAT(errorOf([] {
+                   importText("WorldBegin\nLightSource \"infinite\" \"string filename\" "
+                              "\"sky_ea.exr\" \"rgb L\" [1 1 1]\n");
+               }),
+               Contains("test.pbrt:2") && Contains("both"));
+    const std::string portal =
+        "WorldBegin\nLightSource \"infinite\" \"string filename\" \"sky_ea.exr\"\n"
+        "  \"point3 portal\" [0 0 0  1 0 0  1 1 0  0 1 0]\n";
+    const PbrtImport got = importText(portal);
+    REQUIRE(got.warnings.size() == 1);
+    CHECK_THAT(got.warnings[0], Contains("test.pbrt:2") && Contains("portal"));
+    CHECK(got.scene["lights"][0]["type"] == "environment");
+    CHECK_THAT(errorOf([&] { importText(portal, true); }), Contains("portal"));
+}
+
+TEST_CASE("pbrt twin: image infinite light with scale", "[pbrt][twin]") {
+    // No illuminance: scale' = scale / SpectrumToPhotometric(D65) and ImageLe's
+    // RGBIlluminantSpectrum of (1,1,1) is the colour space's D65, so the bright pixels have
+    // int ybar L = scale = 3 cd/m2. With "Rotate -90 1 0 0" the light's +z is world +y: the
+    // quad sees radiance L over its whole upper hemisphere (the bright pixels cover z > 0, to
+    // the pixels along the horizon, whose projected solid angle is ~1e-3 of pi), E = pi L and it
+    // reflects 0.5 L = 1.5 cd/m2.
+    checkTwin("Rotate -90 1 0 0\n"
+              "LightSource \"infinite\" \"string filename\" \"sky_ea.exr\" \"float scale\" 3\n",
+              1.5);
+    // Without the rotation the bright half is world z > 0: the quad (normal +y) sees it over a
+    // quarter sphere, y > 0 and z > 0, whose projected solid angle int cos dw is pi / 2, so
+    // E = pi L / 2 and it reflects 0.75 cd/m2.
+    checkTwin("LightSource \"infinite\" \"string filename\" \"sky_ea.exr\" \"float scale\" 3\n",
+              0.75);
+}
+
+TEST_CASE("pbrt twin: image infinite light with illuminance", "[pbrt][twin]") {
+    // "illuminance" E_v = 1000 and scale 0.5: pbrt-v4 multiplies scale' by E_v / k_e with
+    //   k_e = 2 pi / N^2 sum_{pixel centres with z > 0} Y(rgb) z,  Y(1,1,1) = 1 (sRGB luminance
+    // row sums to 1). The centres are uniform in solid angle (equal-area), so the sum tends to
+    // N^2 / (4 pi) int_{z>0} z dw = N^2 / 4 and k_e to pi / 2 (at N = 64 the centre sum is 0.1%
+    // lower). So the bright pixels have int ybar L = 0.5 x 1000 / (pi / 2) = 1000 / pi cd/m2,
+    // the up-facing quad receives E = pi L = 1000 lx (twice 0.5 x E_v: pbrt-v4 counts each pixel
+    // as 2 pi / N^2 sr where it subtends 4 pi / N^2) and reflects 0.5 E / pi = 159.15 cd/m2.
+    checkTwin("Rotate -90 1 0 0\n"
+              "LightSource \"infinite\" \"string filename\" \"sky_ea.exr\" \"float scale\" 0.5\n"
+              "  \"float illuminance\" 1000\n",
+              500 / M_PI);
+}
