@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
     for (const char* amount : {R"("radiance": {"value": 1000, "unit": "cd/m2"})",
                                R"("illuminance": {"value": 20000, "unit": "lx"})"}) {
         const std::string text = R"({"format": "candela/1", "lights": [{"type": "environment",
-          "file": ")" + exr + "\", " + amount + "}]}";
+          "file": ")" + exr + "\", " +
+                                 amount + "}]}";
         t = Clock::now();
         const LoadedScene s = loadSceneFromText(text, "bench.json", dir.string());
         std::printf("whole scene load with %.11s:    %.3f s\n", amount + 1, seconds(t));

@@ -40,9 +40,8 @@ EnvironmentFrame frameFromMatrix(const SceneContext& ctx, const json& v, const J
         const Vec3 row = ctx.vec3(v[r], at.index(r));
         m[r][0] = row.x, m[r][1] = row.y, m[r][2] = row.z;
     }
-    const Vec3 c[3] = {{m[0][0], m[1][0], m[2][0]},
-                       {m[0][1], m[1][1], m[2][1]},
-                       {m[0][2], m[1][2], m[2][2]}};
+    const Vec3 c[3] = {
+        {m[0][0], m[1][0], m[2][0]}, {m[0][1], m[1][1], m[2][1]}, {m[0][2], m[1][2], m[2][2]}};
     const double det = dot(c[0], cross(c[1], c[2]));
     const double s2 = std::pow(std::abs(det), 2.0 / 3.0);
     bool ok = std::abs(det) > 0 && std::isfinite(det);
@@ -50,8 +49,9 @@ EnvironmentFrame frameFromMatrix(const SceneContext& ctx, const json& v, const J
         for (int j = 0; j < 3; ++j)
             if (std::abs(dot(c[i], c[j]) / s2 - (i == j ? 1.0 : 0.0)) > 1e-6) ok = false;
     if (!ok)
-        ctx.fail(at, "must be a rotation (optionally mirrored and uniformly scaled): its "
-                     "columns orthogonal and of one length");
+        ctx.fail(at,
+                 "must be a rotation (optionally mirrored and uniformly scaled): its "
+                 "columns orthogonal and of one length");
     const double s = std::sqrt(s2);
     EnvironmentFrame f;
     f.x = c[0] / s, f.y = c[1] / s, f.z = c[2] / s;
@@ -122,7 +122,8 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
             const size_t p = i / 3;
             std::ostringstream m;
             m << "\"" << file << "\": pixel (" << p % image.width << ", " << p / image.width
-              << ") has " << "RGB"[i % 3] << " = " << image.rgb[i]
+              << ") has "
+              << "RGB"[i % 3] << " = " << image.rgb[i]
               << "; an environment map needs finite values >= 0"
               << (clamp_negative ? "" : " (\"clamp_negative\": true reads negative ones as 0)");
             ctx.fail(file_at, m.str());
@@ -138,8 +139,9 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
             const bool lux = unitKind(q, amount.unit) == UnitKind::Photometric;
             const double per_unit = lux ? e.photometric_lx : e.radiometric_W_m2;
             if (!(per_unit > 0))
-                ctx.fail(at.key(key), "the map is black above its horizon (about up), so no "
-                                      "scale gives it an illuminance");
+                ctx.fail(at.key(key),
+                         "the map is black above its horizon (about up), so no "
+                         "scale gives it an illuminance");
             factor = amount.value / per_unit;
         }
     } catch (const InputError& e) {

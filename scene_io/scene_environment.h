@@ -28,9 +28,8 @@
 namespace candela {
 
 std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
-                                                        const nlohmann::json& v,
-                                                        const JsonLoc& at, double min_nm,
-                                                        double max_nm);
+                                                        const nlohmann::json& v, const JsonLoc& at,
+                                                        double min_nm, double max_nm);
 
 // The image as the light reads it: R, G, B of readImageFile (picture_io/image_file.h), 8/16-bit
 // files decoded from sRGB. InputError naming the file when it cannot be read.

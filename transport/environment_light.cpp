@@ -113,7 +113,8 @@ Vec3 EnvironmentLight::directionIn(int x, int y, double fx, double fy) const {
             SquarePoint{(x + fx) / image_.width, (y + fy) / image_.height});
     // Uniform in phi and in cos theta across the pixel: uniform in solid angle.
     const double phi = 2 * kPi * (x + fx) / image_.width;
-    const double cos_theta = std::clamp(row_cos_[y] + fy * (row_cos_[y + 1] - row_cos_[y]), -1.0, 1.0);
+    const double cos_theta =
+        std::clamp(row_cos_[y] + fy * (row_cos_[y + 1] - row_cos_[y]), -1.0, 1.0);
     const double sin_theta = std::sqrt(std::max(0.0, 1 - cos_theta * cos_theta));
     return {sin_theta * std::sin(phi), -sin_theta * std::cos(phi), cos_theta};
 }
@@ -187,9 +188,8 @@ EnvironmentIlluminance environmentUpperIlluminance(const EnvironmentImage& image
         double sum = 0;
         for (int j = 0; j < kSub; ++j)
             for (int i = 0; i < kSub; ++i) {
-                const double z = equalAreaSquareToSphere(
-                                     SquarePoint{(x + (i + 0.5) / kSub) / w,
-                                                 (y + (j + 0.5) / kSub) / h})
+                const double z = equalAreaSquareToSphere(SquarePoint{(x + (i + 0.5) / kSub) / w,
+                                                                     (y + (j + 0.5) / kSub) / h})
                                      .z;
                 sum += std::max(0.0, z);
             }

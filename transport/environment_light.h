@@ -44,9 +44,7 @@ enum class EnvironmentMapping { LatLong, EqualArea };
 struct EnvironmentImage {
     int width = 0, height = 0;
     std::vector<float> rgb;
-    const float* at(int x, int y) const {
-        return &rgb[(static_cast<size_t>(y) * width + x) * 3];
-    }
+    const float* at(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
 };
 
 // World directions of the map's x, y, z axes: orthonormal, either handedness.

@@ -44,8 +44,10 @@ std::string writeMap(const std::string& name, int w, int h, F rgb) {
 
 std::string scene(const std::string& light, const std::string& sensors) {
     return R"({"format": "candela/1",
-  "lights": [)" + light + R"(],
-  "sensors": [)" + sensors + "]}";
+  "lights": [)" +
+           light + R"(],
+  "sensors": [)" +
+           sensors + "]}";
 }
 
 std::vector<SensorResult> measure(const std::string& text, int spp) {
@@ -57,7 +59,8 @@ std::vector<SensorResult> measure(const std::string& text, int spp) {
     return evaluateSensors(*s.scene, s.sensors, settings);
 }
 
-const char* kUpDown = R"({"name": "up", "type": "irradiance", "normal": [0, 1, 0], "points": [[0, 0, 0]]},
+const char* kUpDown =
+    R"({"name": "up", "type": "irradiance", "normal": [0, 1, 0], "points": [[0, 0, 0]]},
   {"name": "down", "type": "irradiance", "normal": [0, -1, 0], "points": [[0, 0, 0]]},
   {"name": "sky", "type": "radiance", "position": [0, 0, 0], "direction": [0.2, 1, 0.1]})";
 
@@ -103,7 +106,8 @@ TEST_CASE("environment scene: illuminance of the upper hemisphere about up", "[s
     const std::string side = R"({"type": "environment", "file": ")" + f + R"(", "up": [1, 0, 0],
       "illuminance": {"value": 1000, "unit": "lx"}})";
     const auto rs = measure(
-        scene(side, R"({"name": "x", "type": "irradiance", "normal": [1, 0, 0], "points": [[0, 0, 0]]},
+        scene(side,
+              R"({"name": "x", "type": "irradiance", "normal": [1, 0, 0], "points": [[0, 0, 0]]},
                        {"name": "-x", "type": "irradiance", "normal": [-1, 0, 0], "points": [[0, 0, 0]]})"),
         4000);
     CHECK(std::abs(rs[0].photometric[0] - 1000) <= 4 * rs[0].photometric_stderr[0]);
@@ -160,8 +164,8 @@ TEST_CASE("environment scene: bad input names file, key and line", "[io]") {
         {R"("file": ")" + inf + R"(", )" + R, "lights[0].file", "pixel (1, 0)"},
         {R"("file": ")" + ok + R"(", "radiance": {"value": -1, "unit": "cd/m2"})",
          "lights[0].radiance", ""},
-        {R"("file": ")" + ok + R"(", "radiance": {"value": 1, "unit": "lx"})",
-         "lights[0].radiance", "unit"},
+        {R"("file": ")" + ok + R"(", "radiance": {"value": 1, "unit": "lx"})", "lights[0].radiance",
+         "unit"},
         {R"("file": ")" + ok + R"(", "illuminance": {"value": 1, "unit": "W/m2/nm"})",
          "lights[0].illuminance.unit", "lx or W/m2"},
         {R"("file": ")" + ok + R"(", "illuminance": {"value": NaN, "unit": "lx"})", "", ""},
@@ -172,14 +176,17 @@ TEST_CASE("environment scene: bad input names file, key and line", "[io]") {
          "lights[0].illuminance", "black above"},
         {R"("file": ")" + ok + R"(", "matrix": [[1, 0, 0], [0, 2, 0], [0, 0, 1]], )" + R,
          "lights[0].matrix", "rotation"},
-        {R"("file": ")" + ok + R"(", "matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "up": [0, 1, 0], )" + R,
+        {R"("file": ")" + ok +
+             R"(", "matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "up": [0, 1, 0], )" + R,
          "lights[0].up", "not both"},
         {R"("file": ")" + ok + R"(", "up": [0, 0, 0], )" + R, "lights[0].up", ""},
         {R"("file": ")" + ok + R"(", "spectrum": "D65", )" + R, "lights[0]", "spectrum"},
     };
     for (const Case& c : cases) {
-        const std::string text = "{\"format\": \"candela/1\",\n\"lights\": [\n{\"type\": "
-                                 "\"environment\",\n" + c.light + "}]}";
+        const std::string text =
+            "{\"format\": \"candela/1\",\n\"lights\": [\n{\"type\": "
+            "\"environment\",\n" +
+            c.light + "}]}";
         INFO(text);
         try {
             loadSceneFromText(text, "env.json", tmpDir().string());

@@ -100,7 +100,9 @@ Mean renderMean(const std::string& text, int spp) {
 std::string quadScene(const std::string& light) {
     return "LookAt 0 1 0  0 0 0  0 0 1\nCamera \"perspective\" \"float fov\" 30\n"
            "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16\nWorldBegin\n"
-           "AttributeBegin\n" + light + "AttributeEnd\n"
+           "AttributeBegin\n" +
+           light +
+           "AttributeEnd\n"
            "Material \"diffuse\" \"rgb reflectance\" [0.5 0.5 0.5]\n"
            "Shape \"bilinearmesh\" \"point3 P\" [-50 0 -50  50 0 -50  -50 0 50  50 0 50]\n";
 }
@@ -140,18 +142,21 @@ TEST_CASE("pbrt import: an image infinite light becomes an equal-area environmen
 
 TEST_CASE("pbrt import: image infinite light errors and the unsupported portal", "[pbrt]") {
     CHECK_THAT(errorOf([] {
-                   importText("WorldBegin\n\nLightSource \"infinite\" \"string filename\" "
-                              "\"wide.exr\"\n");
+                   importText(
+                       "WorldBegin\n\nLightSource \"infinite\" \"string filename\" "
+                       "\"wide.exr\"\n");
                }),
                Contains("test.pbrt:3") && Contains("square"));
     CHECK_THAT(errorOf([] {
-                   importText("WorldBegin\nLightSource \"infinite\" \"string filename\" "
-                              "\"missing.exr\"\n");
+                   importText(
+                       "WorldBegin\nLightSource \"infinite\" \"string filename\" "
+                       "\"missing.exr\"\n");
                }),
                Contains("test.pbrt:2") && Contains("missing.exr"));
     CHECK_THAT(errorOf([] {
-                   importText("WorldBegin\nLightSource \"infinite\" \"string filename\" "
-                              "\"sky_ea.exr\" \"rgb L\" [1 1 1]\n");
+                   importText(
+                       "WorldBegin\nLightSource \"infinite\" \"string filename\" "
+                       "\"sky_ea.exr\" \"rgb L\" [1 1 1]\n");
                }),
                Contains("test.pbrt:2") && Contains("both"));
     const std::string portal =
@@ -171,9 +176,10 @@ TEST_CASE("pbrt twin: image infinite light with scale", "[pbrt][twin]") {
     // quad sees radiance L over its whole upper hemisphere (the bright pixels cover z > 0, to
     // the pixels along the horizon, whose projected solid angle is ~1e-3 of pi), E = pi L and it
     // reflects 0.5 L = 1.5 cd/m2.
-    checkTwin("Rotate -90 1 0 0\n"
-              "LightSource \"infinite\" \"string filename\" \"sky_ea.exr\" \"float scale\" 3\n",
-              1.5);
+    checkTwin(
+        "Rotate -90 1 0 0\n"
+        "LightSource \"infinite\" \"string filename\" \"sky_ea.exr\" \"float scale\" 3\n",
+        1.5);
     // Without the rotation the bright half is world z > 0: the quad (normal +y) sees it over a
     // quarter sphere, y > 0 and z > 0, whose projected solid angle int cos dw is pi / 2, so
     // E = pi L / 2 and it reflects 0.75 cd/m2.
@@ -189,8 +195,9 @@ TEST_CASE("pbrt twin: image infinite light with illuminance", "[pbrt][twin]") {
     // lower). So the bright pixels have int ybar L = 0.5 x 1000 / (pi / 2) = 1000 / pi cd/m2,
     // the up-facing quad receives E = pi L = 1000 lx (twice 0.5 x E_v: pbrt-v4 counts each pixel
     // as 2 pi / N^2 sr where it subtends 4 pi / N^2) and reflects 0.5 E / pi = 159.15 cd/m2.
-    checkTwin("Rotate -90 1 0 0\n"
-              "LightSource \"infinite\" \"string filename\" \"sky_ea.exr\" \"float scale\" 0.5\n"
-              "  \"float illuminance\" 1000\n",
-              500 / M_PI);
+    checkTwin(
+        "Rotate -90 1 0 0\n"
+        "LightSource \"infinite\" \"string filename\" \"sky_ea.exr\" \"float scale\" 0.5\n"
+        "  \"float illuminance\" 1000\n",
+        500 / M_PI);
 }

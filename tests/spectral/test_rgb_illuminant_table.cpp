@@ -62,9 +62,9 @@ TEST_CASE("rgb illuminant table: every colour keeps its rgb", "[analytic]") {
 
 TEST_CASE("rgb illuminant table: continuous where the largest channel changes", "[analytic]") {
     const RgbIlluminantTable& t = RgbIlluminantTable::instance();
-    const RgbIlluminantBlend a = t.blend(1.0f, 1.0f, 0.3f);           // r and g tie
-    const RgbIlluminantBlend b = t.blend(1.0f, 1.0f - 1e-6f, 0.3f);   // r largest
-    const RgbIlluminantBlend c = t.blend(1.0f - 1e-6f, 1.0f, 0.3f);   // g largest
+    const RgbIlluminantBlend a = t.blend(1.0f, 1.0f, 0.3f);          // r and g tie
+    const RgbIlluminantBlend b = t.blend(1.0f, 1.0f - 1e-6f, 0.3f);  // r largest
+    const RgbIlluminantBlend c = t.blend(1.0f - 1e-6f, 1.0f, 0.3f);  // g largest
     for (double l : {400.0, 520.0, 610.0})
         for (const auto* x : {&b, &c})
             CHECK(t.reflectanceFactor(*x, l) == Approx(t.reflectanceFactor(a, l)).epsilon(1e-4));

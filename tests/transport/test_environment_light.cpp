@@ -13,8 +13,8 @@
 #include "spectral/constants.h"
 #include "transport/environment_light.h"
 #include "transport/path_tracer.h"
-#include "transport/scene.h"
 #include "transport/sampler.h"
+#include "transport/scene.h"
 
 using namespace candela;
 
@@ -44,7 +44,8 @@ EnvironmentImage greyImage(int w, int h, F value) {
     im.rgb.resize(static_cast<size_t>(w) * h * 3);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            for (int c = 0; c < 3; ++c) im.rgb[(static_cast<size_t>(y) * w + x) * 3 + c] = value(x, y);
+            for (int c = 0; c < 3; ++c)
+                im.rgb[(static_cast<size_t>(y) * w + x) * 3 + c] = value(x, y);
     return im;
 }
 
@@ -74,21 +75,22 @@ TEST_CASE("environment frame: documented directions of the latlong image", "[ana
     const SampledWavelengths wl = SampledWavelengths::fixed(kLambda_nm);
     auto pixelValue = [&](const Vec3& d) { return light->radiance(normalize(d), wl)[0]; };
     // Just above the horizon (row 1), a little to the right of each named direction.
-    CHECK(pixelValue({0.1, 0.2, -1}) == Approx(1 * 8 + 0 + 1));  // -z: column 0
-    CHECK(pixelValue({1, 0.2, 0.1}) == Approx(1 * 8 + 2 + 1));   // +x: column 2 of 8
-    CHECK(pixelValue({-0.1, 0.2, 1}) == Approx(1 * 8 + 4 + 1));  // +z: column 4
-    CHECK(pixelValue({-1, 0.2, -0.1}) == Approx(1 * 8 + 6 + 1)); // -x: column 6
-    CHECK(pixelValue({0.01, 1, -0.1}) == Approx(0 * 8 + 0 + 1));  // near +y: top row
+    CHECK(pixelValue({0.1, 0.2, -1}) == Approx(1 * 8 + 0 + 1));    // -z: column 0
+    CHECK(pixelValue({1, 0.2, 0.1}) == Approx(1 * 8 + 2 + 1));     // +x: column 2 of 8
+    CHECK(pixelValue({-0.1, 0.2, 1}) == Approx(1 * 8 + 4 + 1));    // +z: column 4
+    CHECK(pixelValue({-1, 0.2, -0.1}) == Approx(1 * 8 + 6 + 1));   // -x: column 6
+    CHECK(pixelValue({0.01, 1, -0.1}) == Approx(0 * 8 + 0 + 1));   // near +y: top row
     CHECK(pixelValue({0.01, -1, -0.1}) == Approx(3 * 8 + 0 + 1));  // near -y: bottom row
     // rotate_deg = 90 turns the map counter-clockwise seen from above: -z rotated by +90 deg
     // about +y is -x, so column 0 now starts at -x and runs clockwise, toward -z.
-    const auto turned = makeEnv(greyImage(8, 4, [](int x, int y) { return float(y * 8 + x + 1); }),
-                                EnvironmentMapping::LatLong, environmentFrameFromUp({0, 1, 0}, 90),
-                                1.0);
+    const auto turned =
+        makeEnv(greyImage(8, 4, [](int x, int y) { return float(y * 8 + x + 1); }),
+                EnvironmentMapping::LatLong, environmentFrameFromUp({0, 1, 0}, 90), 1.0);
     CHECK(turned->radiance(normalize(Vec3(-1, 0.2, -0.1)), wl)[0] == Approx(1 * 8 + 0 + 1));
     // up +z: the left edge is -x, a quarter across +y (clockwise seen from +z), the top row +z.
-    const auto zup = makeEnv(greyImage(8, 4, [](int x, int y) { return float(y * 8 + x + 1); }),
-                             EnvironmentMapping::LatLong, environmentFrameFromUp({0, 0, 1}, 0), 1.0);
+    const auto zup =
+        makeEnv(greyImage(8, 4, [](int x, int y) { return float(y * 8 + x + 1); }),
+                EnvironmentMapping::LatLong, environmentFrameFromUp({0, 0, 1}, 0), 1.0);
     CHECK(zup->radiance(normalize(Vec3(-1, 0.1, 0.2)), wl)[0] == Approx(1 * 8 + 0 + 1));
     CHECK(zup->radiance(normalize(Vec3(0.1, 1, 0.2)), wl)[0] == Approx(1 * 8 + 2 + 1));
 }
@@ -98,7 +100,8 @@ TEST_CASE("environment: a constant map is the uniform dome (furnace)", "[statist
     // An albedo-1 sphere reflects L exactly (L_o = int (1/pi) L cos dw = L); an irradiance
     // sensor in the open reads E = pi L; both with zero variance only if every estimator is
     // exact, so check against the standard error instead.
-    for (EnvironmentMapping mapping : {EnvironmentMapping::LatLong, EnvironmentMapping::EqualArea}) {
+    for (EnvironmentMapping mapping :
+         {EnvironmentMapping::LatLong, EnvironmentMapping::EqualArea}) {
         const int w = mapping == EnvironmentMapping::LatLong ? 32 : 16;
         Scene scene(SpectralSettings{360, 830, 4});
         const Material* white =
@@ -191,16 +194,16 @@ TEST_CASE("environment sampling: chi-square against its pdf", "[statistical]") {
     // A random map with a bright patch, tilted frame, both mappings. Directions are binned on a
     // world-space grid (uniform in z and phi, not aligned with the map's pixels); the expected
     // count of a bin is the pdf integrated over it on a 24 x 24 midpoint grid.
-    for (EnvironmentMapping mapping : {EnvironmentMapping::LatLong, EnvironmentMapping::EqualArea}) {
+    for (EnvironmentMapping mapping :
+         {EnvironmentMapping::LatLong, EnvironmentMapping::EqualArea}) {
         std::mt19937_64 gen(42);
         std::uniform_real_distribution<float> uni(0.0f, 1.0f);
         const int w = mapping == EnvironmentMapping::LatLong ? 24 : 12, h = 12;
-        EnvironmentImage im = greyImage(w, h, [&](int x, int y) {
-            return (x == 3 && y == 4) ? 40.0f : uni(gen) * uni(gen);
-        });
+        EnvironmentImage im = greyImage(
+            w, h, [&](int x, int y) { return (x == 3 && y == 4) ? 40.0f : uni(gen) * uni(gen); });
         for (size_t i = 0; i < im.rgb.size(); i += 3) im.rgb[i] *= 0.5f;  // coloured
-        const auto light = makeEnv(std::move(im), mapping,
-                                   environmentFrameFromUp({0.3, 0.8, -0.5}, 33), 1.0);
+        const auto light =
+            makeEnv(std::move(im), mapping, environmentFrameFromUp({0.3, 0.8, -0.5}, 33), 1.0);
         const int nz = 16, nphi = 32, n = 400000;
         std::vector<double> observed(nz * nphi, 0.0), expected(nz * nphi, 0.0);
         auto bin = [&](const Vec3& d) {
@@ -251,8 +254,8 @@ TEST_CASE("environment sampling: chi-square against its pdf", "[statistical]") {
         if (pool_e >= 5) chi2 += (pool_o - pool_e) * (pool_o - pool_e) / pool_e, ++dof;
         // The midpoint integration is good to ~1e-3 of a bin: far below the counts' noise.
         // Wilson-Hilferty: chi2/dof ~ normal(1 - 2/(9 dof), 2/(9 dof)); accept below 5 sigma.
-        const double zscore = (std::cbrt(chi2 / dof) - (1 - 2.0 / (9 * dof))) /
-                              std::sqrt(2.0 / (9 * dof));
+        const double zscore =
+            (std::cbrt(chi2 / dof) - (1 - 2.0 / (9 * dof))) / std::sqrt(2.0 / (9 * dof));
         INFO("chi2 " << chi2 << " dof " << dof << " z " << zscore);
         CHECK(zscore < 5.0);
     }
