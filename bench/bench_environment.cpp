@@ -5,6 +5,7 @@
 // and light samples. Never asserted anywhere.
 //
 //   build/bench/bench_environment [--width N]   (height N / 2; default 4096)
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -37,6 +38,39 @@ double uniform() {
     return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
 }
 
+// A Radiance RGBE file (run-length scanlines, literal runs only) of the same pixels: the other
+// common HDRI format.
+void writeRgbe(const std::string& path, int w, int h, const std::vector<ImagePlane>& planes) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    std::fprintf(f, "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y %d +X %d\n", h, w);
+    std::vector<unsigned char> comp(static_cast<size_t>(w) * 4);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const size_t i = static_cast<size_t>(y) * w + x;
+            const float rgb[3] = {planes[0].values[i], planes[1].values[i], planes[2].values[i]};
+            const float m = std::max({rgb[0], rgb[1], rgb[2]});
+            unsigned char e[4] = {0, 0, 0, 0};
+            if (m > 1e-32f) {
+                int ex;
+                const double scale = std::frexp(m, &ex) * 256.0 / m;
+                for (int c = 0; c < 3; ++c) e[c] = static_cast<unsigned char>(rgb[c] * scale);
+                e[3] = static_cast<unsigned char>(ex + 128);
+            }
+            for (int c = 0; c < 4; ++c) comp[c * w + x] = e[c];
+        }
+        const unsigned char head[4] = {2, 2, static_cast<unsigned char>(w >> 8),
+                                       static_cast<unsigned char>(w & 255)};
+        std::fwrite(head, 1, 4, f);
+        for (int c = 0; c < 4; ++c)
+            for (int x = 0; x < w; x += 128) {
+                const unsigned char n = static_cast<unsigned char>(std::min(128, w - x));
+                std::fputc(n, f);
+                std::fwrite(&comp[c * w + x], 1, n, f);
+            }
+    }
+    std::fclose(f);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,13 +100,17 @@ int main(int argc, char** argv) {
                 planes[2].values[i] = static_cast<float>(sun ? 4e4 : sky * uniform());
             }
         writePlanesExr(exr, width, height, planes, {}, true);
+        writeRgbe((dir / "sky.hdr").string(), width, height, planes);
     }
-    std::printf("map: %d x %d float RGB OpenEXR, %.1f MB\n", width, height,
-                fs::file_size(exr) / 1e6);
-
+    const std::string hdr = (dir / "sky.hdr").string();
+    std::printf("map: %d x %d, float RGB OpenEXR %.1f MB, Radiance RGBE %.1f MB\n", width, height,
+                fs::file_size(exr) / 1e6, fs::file_size(hdr) / 1e6);
+    t = Clock::now();
+    readEnvironmentImage(hdr);
+    std::printf("  read RGBE (OpenImageIO):            %.3f s\n", seconds(t));
     t = Clock::now();
     EnvironmentImage image = readEnvironmentImage(exr);
-    std::printf("  read (OpenImageIO):                 %.3f s\n", seconds(t));
+    std::printf("  read OpenEXR (OpenImageIO):         %.3f s\n", seconds(t));
     t = Clock::now();
     const EnvironmentIlluminance e =
         environmentUpperIlluminance(image, EnvironmentMapping::LatLong, 360, 830);
@@ -83,15 +121,17 @@ int main(int argc, char** argv) {
                                  environmentFrameFromUp({0, 1, 0}, 0), 1.0, 360, 830);
     std::printf("  light (checks + sampling tables):   %.3f s\n", seconds(t));
 
-    for (const char* amount : {R"("radiance": {"value": 1000, "unit": "cd/m2"})",
-                               R"("illuminance": {"value": 20000, "unit": "lx"})"}) {
-        const std::string text = R"({"format": "candela/1", "lights": [{"type": "environment",
-          "file": ")" + exr + "\", " +
-                                 amount + "}]}";
-        t = Clock::now();
-        const LoadedScene s = loadSceneFromText(text, "bench.json", dir.string());
-        std::printf("whole scene load with %.11s:    %.3f s\n", amount + 1, seconds(t));
-    }
+    for (const std::string& file : {exr, hdr})
+        for (const char* amount : {R"("radiance": {"value": 1000, "unit": "cd/m2"})",
+                                   R"("illuminance": {"value": 20000, "unit": "lx"})"}) {
+            const std::string text =
+                R"({"format": "candela/1", "lights": [{"type": "environment", "file": ")" + file +
+                "\", " + amount + "}]}";
+            t = Clock::now();
+            const LoadedScene s = loadSceneFromText(text, "bench.json", dir.string());
+            std::printf("whole scene load, %s, %.11s: %.3f s\n", fs::path(file).extension().c_str(),
+                        amount + 1, seconds(t));
+        }
 
     const WavelengthSampler ws(360, 830, 4);
     const SampledWavelengths wl = ws.sample(0.37);

@@ -119,8 +119,8 @@ Vec3 EnvironmentLight::directionIn(int x, int y, double fx, double fy) const {
     return {sin_theta * std::sin(phi), -sin_theta * std::cos(phi), cos_theta};
 }
 
-SampledSpectrum EnvironmentLight::radiance(const Vec3& wi, const SampledWavelengths& wl) const {
-    const EnvironmentPixel px = pixelOf(frame_.toMap(wi));
+SampledSpectrum EnvironmentLight::radianceOfPixel(const EnvironmentPixel& px,
+                                                  const SampledWavelengths& wl) const {
     const float* rgb = image_.at(px.x, px.y);
     const RgbIlluminantBlend b = table_.blend(rgb[0], rgb[1], rgb[2]);
     SampledSpectrum L(0.0f);
@@ -132,13 +132,21 @@ SampledSpectrum EnvironmentLight::radiance(const Vec3& wi, const SampledWaveleng
     return L;
 }
 
-double EnvironmentLight::pdf(const Vec3& wi) const {
+double EnvironmentLight::pdfOfPixel(const EnvironmentPixel& px) const {
     if (distribution_.empty()) return 0.0;
-    const EnvironmentPixel px = pixelOf(frame_.toMap(wi));
     // Density on the image square / (sr per unit square area of this pixel).
     const double sr_per_unit_area =
         pixelSolidAngle_sr(px.y) * static_cast<double>(image_.width) * image_.height;
     return distribution_.cellPdf(px.x, px.y) / sr_per_unit_area;
+}
+
+SampledSpectrum EnvironmentLight::radiance(const Vec3& wi, const SampledWavelengths& wl) const {
+    return radianceOfPixel(pixelOf(frame_.toMap(wi)), wl);
+}
+
+double EnvironmentLight::pdf(const Vec3& wi) const {
+    if (distribution_.empty()) return 0.0;
+    return pdfOfPixel(pixelOf(frame_.toMap(wi)));
 }
 
 LightSample EnvironmentLight::sample(const Vec3&, const Vec3&, const SampledWavelengths& wl,
@@ -149,9 +157,10 @@ LightSample EnvironmentLight::sample(const Vec3&, const Vec3&, const SampledWave
     s.wi = normalize(frame_.toWorld(directionIn(d.ix, d.iy, d.fx, d.fy)));
     // Radiance and pdf from the direction itself, as an escaped ray would see them, so the two
     // MIS strategies agree even where rounding puts the direction in the neighbouring pixel.
-    s.pdf = pdf(s.wi);
+    const EnvironmentPixel px = pixelOf(frame_.toMap(s.wi));
+    s.pdf = pdfOfPixel(px);
     if (!(s.pdf > 0)) return LightSample{};
-    s.radiance = radiance(s.wi, wl);
+    s.radiance = radianceOfPixel(px, wl);
     return s;
 }
 

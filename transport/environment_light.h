@@ -93,6 +93,9 @@ class EnvironmentLight final : public Light {
     double pixelSolidAngle_sr(int y) const;
 
   private:
+    SampledSpectrum radianceOfPixel(const EnvironmentPixel& px, const SampledWavelengths& wl) const;
+    double pdfOfPixel(const EnvironmentPixel& px) const;
+
     EnvironmentImage image_;
     EnvironmentMapping mapping_;
     EnvironmentFrame frame_;
