@@ -1,9 +1,10 @@
 // What image textures cost (scene_io/image_texture.h): the sigmoid fit made once per distinct
-// texel colour at load time, the load of a 512 x 512 texture with few and with many distinct
-// colours, and the per-lookup cost of the filtered spectral lookup against a constant albedo.
-// Never asserted anywhere.
+// texel colour at load time, the load of an N x N texture (512 by default) with few and with many
+// distinct colours, level 0 only ("bilinear", as before MIP maps) and with the MIP pyramid
+// ("trilinear"), and the per-lookup cost of the filtered spectral lookups against a constant
+// albedo. Never asserted anywhere.
 //
-//   build/bench/bench_textures [--size N]
+//   build/bench/bench_textures [--size N] [--noise-size N]
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -56,9 +57,12 @@ std::string writeTexture(int size, bool noise) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    int size = 512;
-    for (int i = 1; i + 1 < argc; ++i)
+    int size = 512, noise_size = 0;  // noise_size 0: the same as size
+    for (int i = 1; i + 1 < argc; ++i) {
         if (std::string(argv[i]) == "--size") size = std::atoi(argv[++i]);
+        if (std::string(argv[i]) == "--noise-size") noise_size = std::atoi(argv[++i]);
+    }
+    if (noise_size <= 0) noise_size = size;
 
     // 1. One sigmoid fit per distinct colour.
     const int fits = 2000;
@@ -71,13 +75,20 @@ int main(int argc, char** argv) {
 
     // 2. Loading textures.
     for (bool noise : {false, true}) {
-        const std::string path = writeTexture(size, noise);
-        t0 = Clock::now();
-        const SpectrumTextureRef tex = loadImageTexture(path, TextureEncoding::Srgb);
-        const double load_s = seconds(t0);
-        const ImageTextureStats st = lastImageTextureStats();
-        std::printf("load %dx%d %-6s texture:          %.3f s, %zu distinct colours fitted\n",
-                    st.width, st.height, noise ? "noise" : "bands", load_s, st.distinct_colours);
+        const std::string path = writeTexture(noise ? noise_size : size, noise);
+        SpectrumTextureRef tex;
+        for (TextureFilter filter : {TextureFilter::Bilinear, TextureFilter::Trilinear}) {
+            t0 = Clock::now();
+            tex = loadImageTexture(path, TextureEncoding::Srgb, {1, 1, 1}, filter);
+            const double load_s = seconds(t0);
+            const ImageTextureStats st = lastImageTextureStats();
+            std::printf(
+                "load %dx%d %-6s texture, %-9s: %.3f s, %d levels, %zu texels, %zu distinct "
+                "colours fitted\n",
+                st.width, st.height, noise ? "noise" : "bands",
+                filter == TextureFilter::Bilinear ? "bilinear" : "trilinear", load_s, st.levels,
+                st.texels, st.distinct_colours);
+        }
         std::filesystem::remove(path);
 
         // 3. Lookups at random (u, v), 4 wavelengths each.
@@ -91,6 +102,14 @@ int main(int argc, char** argv) {
             sink += tex->evaluate(at, wl)[0];
         }
         const double tex_ns = seconds(t0) / lookups * 1e9;
+        // Trilinear between two levels (a footprint of 1.5 level-0 texels: level 0.58).
+        t0 = Clock::now();
+        for (int i = 0; i < lookups; ++i) {
+            ShadingPoint at;
+            at.u = uniform(), at.v = uniform(), at.uv_width = 1.5 / (noise ? noise_size : size);
+            sink += tex->evaluate(at, wl)[0];
+        }
+        const double tri_ns = seconds(t0) / lookups * 1e9;
         // Coherent: neighbouring lookups along a row of texels, as rays of one pixel row find them.
         t0 = Clock::now();
         for (int i = 0; i < lookups; ++i) {
@@ -108,9 +127,9 @@ int main(int argc, char** argv) {
         }
         const double flat_ns = seconds(t0) / lookups * 1e9;
         std::printf(
-            "  lookup (bilinear, 4 lambdas):    %.1f ns at random (u, v), %.1f ns coherent; "
-            "constant albedo %.1f ns (incl. rng)\n",
-            tex_ns, coherent_ns, flat_ns);
+            "  lookup (4 lambdas):    level 0 %.1f ns at random (u, v), %.1f ns coherent; "
+            "trilinear %.1f ns at random; constant albedo %.1f ns (incl. rng)\n",
+            tex_ns, coherent_ns, tri_ns, flat_ns);
     }
     std::printf("(checksum %g)\n", sink);
 }

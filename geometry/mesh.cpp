@@ -58,14 +58,23 @@ class Mesh final : public Shape {
 
     ShadingDetail shadingAt(const Vec3&, unsigned prim_id, double b1, double b2) const override {
         const Vec3& ng = normals_.at(prim_id);
-        ShadingDetail d{ng, 0, 0};
+        ShadingDetail d{ng, 0, 0, 0};
         const double b0 = 1.0 - b1 - b2;
         const size_t c = 3 * static_cast<size_t>(prim_id);
         if (!mesh_.corner_uv.empty()) {
             const double* uv = &mesh_.corner_uv[2 * c];
             const double u = b0 * uv[0] + b1 * uv[2] + b2 * uv[4];
             const double v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
-            if (std::isfinite(u) && std::isfinite(v)) d.u = u, d.v = v;
+            if (std::isfinite(u) && std::isfinite(v)) {
+                d.u = u, d.v = v;
+                // |uv triangle area| / |world triangle area|, both as twice the area.
+                const double uv2 = std::abs((uv[2] - uv[0]) * (uv[5] - uv[1]) -
+                                            (uv[4] - uv[0]) * (uv[3] - uv[1]));
+                const Vec3& p0 = mesh_.positions[mesh_.indices[c]];
+                const double world2 = length(cross(mesh_.positions[mesh_.indices[c + 1]] - p0,
+                                                   mesh_.positions[mesh_.indices[c + 2]] - p0));
+                d.uv_per_m = world2 > 0 ? std::sqrt(uv2 / world2) : 0.0;
+            }
         }
         if (!mesh_.corner_normals.empty()) {
             const Vec3 n = mesh_.corner_normals[c] * b0 + mesh_.corner_normals[c + 1] * b1 +

@@ -46,10 +46,14 @@ struct TriangleMesh {
 };
 
 // What a material sees at a hit besides the geometric normal: the unit shading normal (on the
-// geometric normal's side) and the surface's texture coordinates (0, 0 without any).
+// geometric normal's side) and the surface's texture coordinates (0, 0 without any), with
+// uv_per_m = sqrt(|(u, v) area| / world area_m2) of the triangle hit, 1/m: how many (u, v) units
+// one metre of the surface spans, isotropically (Akenine-Moller et al. 2019's Delta_0 before
+// the texture's size enters; 0 without coordinates).
 struct ShadingDetail {
     Vec3 normal;
     double u = 0, v = 0;
+    double uv_per_m = 0;
 };
 
 class Shape {

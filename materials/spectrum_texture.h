@@ -1,7 +1,7 @@
 // A spectral material parameter (albedo, eta, k, absorption) as the path tracer evaluates it:
-// at a surface point and the path's wavelengths. Constant spectra are the only kind today; image
-// textures (SPEC.md section 3) will be another implementation of the same interface, so every
-// material parameter can be textured without touching the materials.
+// at a surface point and the path's wavelengths. Constant spectra and image textures
+// (scene_io/image_texture.h, SPEC.md section 3) implement the same interface, so every material
+// parameter can be textured without touching the materials.
 #pragma once
 
 #include <memory>
@@ -14,10 +14,16 @@
 
 namespace candela {
 
-// Where a material is evaluated: world position and surface (u, v) parameters (for textures).
+// Where a material is evaluated: world position and surface (u, v) parameters (for textures),
+// and the footprint the lookup stands for.
 struct ShadingPoint {
     Vec3 p;
     double u = 0, v = 0;
+    // Width of the surface patch this evaluation stands for, in (u, v) units (dimensionless): the
+    // ray cone's width where it meets the surface, stretched by 1 / |cos theta| and times the
+    // surface's (u, v) per metre (transport/ray_cone.h). Image textures filter over it (a MIP
+    // level); 0, the default, is a point: the finest level.
+    double uv_width = 0;
 };
 
 class SpectrumTexture {

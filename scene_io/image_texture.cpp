@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "picture_io/image_file.h"
+#include "picture_io/image_pyramid.h"
 #include "spectral/color_encoding.h"
 #include "spectral/error.h"
 #include "spectral/rgb_to_spectrum.h"
@@ -26,78 +27,107 @@ struct Coefficients {
     float c0, c1, c2;  // the sigmoid's quadratic in t (rgb_to_spectrum.h); c2 may be +-inf
 };
 
+// One MIP level: w x h texels of sigmoid coefficients, rows from the top.
+struct Level {
+    int w = 0, h = 0;
+    std::vector<Coefficients> texels;
+    const Coefficients& texel(int x, int y) const {
+        return texels[static_cast<size_t>(y) * w + x];
+    }
+};
+
+// A texel and its filter weight.
+struct Tap {
+    const Coefficients* c;
+    float weight;
+};
+constexpr int kMaxTaps = 8;  // trilinear: 4 texels in each of 2 levels
+
 class ImageTexture final : public SpectrumTexture {
   public:
-    ImageTexture(int w, int h, std::vector<Coefficients> texels)
-        : w_(w), h_(h), texels_(std::move(texels)) {}
+    ImageTexture(std::vector<Level> levels, TextureFilter filter)
+        : levels_(std::move(levels)), filter_(filter) {}
 
     SampledSpectrum evaluate(const ShadingPoint& at, const SampledWavelengths& wl) const override {
-        int x[2], y[2];
-        float wx, wy;
-        footprint(at, x, y, &wx, &wy);
-        const float weight[4] = {(1 - wx) * (1 - wy), wx * (1 - wy), (1 - wx) * wy, wx * wy};
-        const Coefficients* c[4] = {&texel(x[0], y[0]), &texel(x[1], y[0]), &texel(x[0], y[1]),
-                                    &texel(x[1], y[1])};
-        // S(c0 t^2 + c1 t + c2) at t = (lambda - 595) / 235 for 4 texels x N wavelengths, laid out
+        Tap taps[kMaxTaps];
+        const int n_taps = gather(at, taps);
+        // S(c0 t^2 + c1 t + c2) at t = (lambda - 595) / 235 for each tap x N wavelengths, laid out
         // flat and branch-free so they vectorise. The argument is held to |x| <= 1e18 (x^2 stays
         // finite in float), where S is 0 or 1 to float precision: the constant spectra 0 and 1
         // (c2 = -+inf from the fit, stored as -+1e18) come out exact.
         constexpr int N = SampledSpectrum::N;
-        float t[N], arg[4 * N], r[4 * N];
+        float t[N];
         for (int i = 0; i < N; ++i)
             t[i] = static_cast<float>((wl.lambda_nm(i) - kSigmoidCentre_nm) / kSigmoidHalfWidth_nm);
-        for (int k = 0; k < 4; ++k)
-            for (int i = 0; i < N; ++i)
-                arg[k * N + i] =
-                    std::clamp((c[k]->c0 * t[i] + c[k]->c1) * t[i] + c[k]->c2, -1e18f, 1e18f);
-        for (int j = 0; j < 4 * N; ++j)
-            r[j] = 0.5f + arg[j] / (2.0f * std::sqrt(1.0f + arg[j] * arg[j]));
         SampledSpectrum out(0.0f);
-        for (int i = 0; i < N; ++i)
-            out[i] = weight[0] * r[i] + weight[1] * r[N + i] + weight[2] * r[2 * N + i] +
-                     weight[3] * r[3 * N + i];
+        for (int k = 0; k < n_taps; ++k) {
+            const Coefficients& c = *taps[k].c;
+            for (int i = 0; i < N; ++i) {
+                const float arg = std::clamp((c.c0 * t[i] + c.c1) * t[i] + c.c2, -1e18f, 1e18f);
+                out[i] += taps[k].weight * (0.5f + arg / (2.0f * std::sqrt(1.0f + arg * arg)));
+            }
+        }
         return out;
     }
 
     double evaluate(const ShadingPoint& at, double lambda_nm) const override {
-        int x[2], y[2];
-        float wx, wy;
-        footprint(at, x, y, &wx, &wy);
-        const double weight[4] = {(1.0 - wx) * (1 - wy), wx * (1.0 - wy), (1.0 - wx) * wy,
-                                  static_cast<double>(wx) * wy};
-        const Coefficients* c[4] = {&texel(x[0], y[0]), &texel(x[1], y[0]), &texel(x[0], y[1]),
-                                    &texel(x[1], y[1])};
+        Tap taps[kMaxTaps];
+        const int n_taps = gather(at, taps);
         double r = 0;
-        for (int k = 0; k < 4; ++k)
-            r += weight[k] * sigmoidReflectance({c[k]->c0, c[k]->c1, c[k]->c2}, lambda_nm);
+        for (int k = 0; k < n_taps; ++k)
+            r += taps[k].weight * sigmoidReflectance({taps[k].c->c0, taps[k].c->c1, taps[k].c->c2},
+                                                     lambda_nm);
         return r;
     }
 
     bool isConstantInWavelength() const override { return false; }
 
   private:
-    const Coefficients& texel(int x, int y) const {
-        return texels_[static_cast<size_t>(y) * w_ + x];
+    // The MIP level lambda for a footprint of uv_width (see the header), in [0, levels - 1].
+    double level(double uv_width) const {
+        if (filter_ == TextureFilter::Bilinear || !(uv_width > 0)) return 0.0;
+        const double texels = uv_width * std::max(levels_[0].w, levels_[0].h);
+        const double top = static_cast<double>(levels_.size() - 1);
+        return std::isfinite(texels) ? std::clamp(std::log2(texels), 0.0, top) : top;
     }
-    // The four texels around (u, v) (repeating) and the bilinear weights of the second ones.
-    void footprint(const ShadingPoint& at, int* x, int* y, float* wx, float* wy) const {
-        const double fx = at.u * w_ - 0.5;
-        const double fy = (1.0 - at.v) * h_ - 0.5;  // rows from the top, v upward
+
+    // The texels and weights of the lookup at `at`; returns how many (4 or 8).
+    int gather(const ShadingPoint& at, Tap* taps) const {
+        const double lambda = level(at.uv_width);
+        const int l0 = static_cast<int>(std::floor(lambda));
+        const float f = static_cast<float>(lambda - l0);
+        if (f == 0 || l0 + 1 >= static_cast<int>(levels_.size())) {
+            bilinear(levels_[l0], at, 1.0f, taps);
+            return 4;
+        }
+        bilinear(levels_[l0], at, 1 - f, taps);
+        bilinear(levels_[l0 + 1], at, f, taps + 4);
+        return 8;
+    }
+
+    // The four texels of `level` around (u, v) (repeating), with their bilinear weights times
+    // `scale`.
+    static void bilinear(const Level& level, const ShadingPoint& at, float scale, Tap* taps) {
+        const double fx = at.u * level.w - 0.5;
+        const double fy = (1.0 - at.v) * level.h - 0.5;  // rows from the top, v upward
         const double x0 = std::floor(fx), y0 = std::floor(fy);
-        *wx = static_cast<float>(fx - x0);
-        *wy = static_cast<float>(fy - y0);
+        const float wx = static_cast<float>(fx - x0), wy = static_cast<float>(fy - y0);
         auto wrap = [](double i, int n) {
             // i - n floor(i / n), exact for the integers i of any texture size.
             const double m = i - n * std::floor(i / n);
             const int k = static_cast<int>(m);
             return k >= n ? k - n : k;
         };
-        x[0] = wrap(x0, w_), x[1] = wrap(x0 + 1, w_);
-        y[0] = wrap(y0, h_), y[1] = wrap(y0 + 1, h_);
+        const int xa = wrap(x0, level.w), xb = wrap(x0 + 1, level.w);
+        const int ya = wrap(y0, level.h), yb = wrap(y0 + 1, level.h);
+        taps[0] = {&level.texel(xa, ya), scale * (1 - wx) * (1 - wy)};
+        taps[1] = {&level.texel(xb, ya), scale * wx * (1 - wy)};
+        taps[2] = {&level.texel(xa, yb), scale * (1 - wx) * wy};
+        taps[3] = {&level.texel(xb, yb), scale * wx * wy};
     }
 
-    int w_, h_;
-    std::vector<Coefficients> texels_;
+    std::vector<Level> levels_;
+    TextureFilter filter_;
 };
 
 struct RgbKey {
@@ -114,45 +144,64 @@ struct RgbKeyHash {
 };
 
 SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& path,
-                                    TextureEncoding encoding, const std::array<double, 3>& factor) {
+                                    TextureEncoding encoding, const std::array<double, 3>& factor,
+                                    TextureFilter filter) {
     if (image.width <= 0 || image.height <= 0) throw InputError(path + ": texture has no pixels");
     if (encoding == TextureEncoding::Auto)
         encoding = image.sample_type == "half" || image.sample_type == "float"
                        ? TextureEncoding::Linear
                        : TextureEncoding::Srgb;
-    // Linear RGB per texel, checked; then one fit per distinct colour (spread over the cores:
-    // a fit costs ~15 us, bench/bench_textures), then the texels take their colour's fit.
-    const size_t n = static_cast<size_t>(image.width) * image.height;
-    std::vector<uint32_t> colour_of(n);
-    std::vector<RgbKey> colours;
-    std::unordered_map<RgbKey, uint32_t, RgbKeyHash> index;
+    // Linear RGB per texel, checked.
+    RgbLevel finest;
+    finest.width = image.width, finest.height = image.height;
+    finest.rgb.resize(static_cast<size_t>(image.width) * image.height * 3);
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
             const float* px = image.at(x, y);
-            double rgb[3];
             for (int k = 0; k < 3; ++k) {
                 const double code = px[k];
                 const double lin = encoding == TextureEncoding::Srgb
                                        ? transferToLinear(TransferFunction::Srgb, code)
                                        : code;
-                rgb[k] = lin * factor[k];
+                double rgb = lin * factor[k];
                 // 8-bit sRGB 255 decodes to 1 within rounding; keep such values, reject the rest.
-                if (rgb[k] > 1 && rgb[k] < 1 + 1e-6) rgb[k] = 1;
-                if (!(rgb[k] >= 0 && rgb[k] <= 1)) {
+                if (rgb > 1 && rgb < 1 + 1e-6) rgb = 1;
+                if (!(rgb >= 0 && rgb <= 1)) {
                     std::ostringstream s;
                     s << path << ": texel (" << x << ", " << y << ") from the top left has linear "
                       << "RGB channel "
-                      << "RGB"[k] << " = " << rgb[k]
+                      << "RGB"[k] << " = " << rgb
                       << ", outside [0, 1]; a reflectance texture must stay in [0, 1] (it is "
                          "not clamped)";
                     throw InputError(s.str());
                 }
+                finest.rgb[(static_cast<size_t>(y) * image.width + x) * 3 + k] =
+                    static_cast<float>(rgb);
             }
-            const RgbKey key{static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
-                             static_cast<float>(rgb[2])};
+        }
+    }
+    // The MIP pyramid of the linear RGB (box means stay in [0, 1] but for float rounding).
+    std::vector<RgbLevel> pyramid;
+    if (filter == TextureFilter::Bilinear)
+        pyramid.push_back(std::move(finest));
+    else
+        pyramid = buildBoxPyramid(std::move(finest));
+    // One fit per distinct colour over all levels (spread over the cores: a fit costs ~15 us,
+    // bench/bench_textures), then each texel takes its colour's fit.
+    size_t n_texels = 0;
+    for (const RgbLevel& l : pyramid) n_texels += static_cast<size_t>(l.width) * l.height;
+    std::vector<uint32_t> colour_of(n_texels);
+    std::vector<RgbKey> colours;
+    std::unordered_map<RgbKey, uint32_t, RgbKeyHash> index;
+    size_t texel = 0;
+    for (const RgbLevel& l : pyramid) {
+        for (size_t i = 0; i < static_cast<size_t>(l.width) * l.height; ++i) {
+            const float* px = &l.rgb[3 * i];
+            const RgbKey key{std::clamp(px[0], 0.0f, 1.0f), std::clamp(px[1], 0.0f, 1.0f),
+                             std::clamp(px[2], 0.0f, 1.0f)};
             auto [it, added] = index.emplace(key, static_cast<uint32_t>(colours.size()));
             if (added) colours.push_back(key);
-            colour_of[static_cast<size_t>(y) * image.width + x] = it->second;
+            colour_of[texel++] = it->second;
         }
     }
     std::vector<Coefficients> fitted(colours.size());
@@ -176,35 +225,42 @@ SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& p
     for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
     work();
     for (std::thread& t : pool) t.join();
-    std::vector<Coefficients> texels(n);
-    for (size_t i = 0; i < n; ++i) texels[i] = fitted[colour_of[i]];
-    t_stats = {image.width, image.height, colours.size()};
-    return std::make_shared<ImageTexture>(image.width, image.height, std::move(texels));
+    std::vector<Level> levels(pyramid.size());
+    texel = 0;
+    for (size_t k = 0; k < pyramid.size(); ++k) {
+        levels[k].w = pyramid[k].width, levels[k].h = pyramid[k].height;
+        levels[k].texels.resize(static_cast<size_t>(levels[k].w) * levels[k].h);
+        for (Coefficients& c : levels[k].texels) c = fitted[colour_of[texel++]];
+    }
+    t_stats = {image.width, image.height, static_cast<int>(levels.size()), n_texels,
+               colours.size()};
+    return std::make_shared<ImageTexture>(std::move(levels), filter);
 }
 
 }  // namespace
 
 SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding encoding,
-                                    const std::array<double, 3>& factor) {
+                                    const std::array<double, 3>& factor, TextureFilter filter) {
     // Textures shared by many materials (an atlas in a glTF, one tile image in several scene
     // materials) are read and fitted once while any of them is alive: a cache of weak references
     // keyed by file (with its size and modification time), encoding and factor.
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
     const auto time = std::filesystem::last_write_time(path, ec);
-    if (ec) return textureFromImage(readImageFile(path), path, encoding, factor);
+    if (ec) return textureFromImage(readImageFile(path), path, encoding, factor, filter);
     std::ostringstream key;
     key.precision(17);
     key << std::filesystem::absolute(path).lexically_normal().string() << '|' << size << '|'
         << time.time_since_epoch().count() << '|' << static_cast<int>(encoding) << '|' << factor[0]
-        << ',' << factor[1] << ',' << factor[2];
+        << ',' << factor[1] << ',' << factor[2] << '|' << static_cast<int>(filter);
     static std::mutex mutex;
     static std::map<std::string, std::weak_ptr<const SpectrumTexture>> cache;
     {
         std::lock_guard<std::mutex> lock(mutex);
         if (SpectrumTextureRef hit = cache[key.str()].lock()) return hit;
     }
-    SpectrumTextureRef texture = textureFromImage(readImageFile(path), path, encoding, factor);
+    SpectrumTextureRef texture =
+        textureFromImage(readImageFile(path), path, encoding, factor, filter);
     std::lock_guard<std::mutex> lock(mutex);
     cache[key.str()] = texture;
     return texture;
@@ -212,8 +268,9 @@ SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding enc
 
 SpectrumTextureRef loadImageTexture(const std::string& name,
                                     const std::vector<unsigned char>& bytes,
-                                    TextureEncoding encoding, const std::array<double, 3>& factor) {
-    return textureFromImage(readImageMemory(name, bytes), name, encoding, factor);
+                                    TextureEncoding encoding, const std::array<double, 3>& factor,
+                                    TextureFilter filter) {
+    return textureFromImage(readImageMemory(name, bytes), name, encoding, factor, filter);
 }
 
 ImageTextureStats lastImageTextureStats() { return t_stats; }

@@ -94,10 +94,11 @@ class MaterialReader {
             min_nm_, max_nm_);
     }
 
-    // {"texture": "file.png", "encoding": "sRGB" | "linear"} (encoding required: an 8-bit PNG
-    // is usually sRGB, an EXR linear, and a wrong guess changes every reflectance).
+    // {"texture": "file.png", "encoding": "sRGB" | "linear", "filter": "trilinear" | "bilinear"}
+    // (encoding required: an 8-bit PNG is usually sRGB, an EXR linear, and a wrong guess changes
+    // every reflectance; filter optional, trilinear MIP mapping by default).
     SpectrumTextureRef imageTexture(const json& v, const JsonLoc& at) const {
-        ctx_.checkKeys(v, at, {"texture", "encoding"});
+        ctx_.checkKeys(v, at, {"texture", "encoding", "filter"});
         const std::string file =
             ctx_.resolvePath(ctx_.string(ctx_.require(v, at, "texture"), at.key("texture")));
         const JsonLoc eat = at.key("encoding");
@@ -109,9 +110,19 @@ class MaterialReader {
             encoding = TextureEncoding::Linear;
         else
             ctx_.fail(eat, "unknown encoding \"" + enc + "\" (known: \"sRGB\", \"linear\")");
+        TextureFilter filter = TextureFilter::Trilinear;
+        if (const json* f = ctx_.find(v, "filter")) {
+            const JsonLoc fat = at.key("filter");
+            const std::string name = ctx_.string(*f, fat);
+            if (name == "bilinear")
+                filter = TextureFilter::Bilinear;
+            else if (name != "trilinear")
+                ctx_.fail(fat, "unknown filter \"" + name +
+                                   "\" (known: \"trilinear\", \"bilinear\")");
+        }
         needs_uv_ = true;
         try {
-            return loadImageTexture(file, encoding);
+            return loadImageTexture(file, encoding, {1, 1, 1}, filter);
         } catch (const InputError& e) {
             ctx_.fail(at.key("texture"), e.what());
         }

@@ -2,6 +2,8 @@
 // pixel (0, 0) is the top-left corner of the image. Rays are in world space, unit direction.
 #pragma once
 
+#include <cmath>
+
 #include "geometry/vec3.h"
 
 namespace candela {
@@ -15,6 +17,9 @@ class PerspectiveCamera {
 
     // Ray through image position (x, y) in pixels (continuous; x in [0, width), y in [0, height)).
     Ray generateRay(double x, double y) const;
+    // The angle one pixel subtends at the image centre, atan(2 tan(fov_x / 2) / width), rad: the
+    // spread angle camera rays' cones start with (transport/ray_cone.h).
+    double pixelSpreadAngle_rad() const { return std::atan(2.0 * tan_half_x_ / width_); }
     int width() const { return width_; }
     int height() const { return height_; }
 

@@ -83,7 +83,7 @@ PathTracer::PathTracer(const Scene& scene, const PathSettings& settings)
       sensor_white_(constantTexture(1.0, scene.spectral().min_nm, scene.spectral().max_nm)) {}
 
 PathTracer::Vertex PathTracer::makeVertex(const SurfaceHit& hit, const Material* material,
-                                          const Vec3& wo_world) const {
+                                          const Vec3& wo_world, double cone_width_m) const {
     Vertex v;
     v.p = hit.point;
     v.ng = hit.normal;
@@ -104,6 +104,7 @@ PathTracer::Vertex PathTracer::makeVertex(const SurfaceHit& hit, const Material*
     v.at.p = hit.point;
     v.at.u = detail.u;
     v.at.v = detail.v;
+    v.at.uv_width = footprintUvWidth(cone_width_m, std::abs(v.wo_dot_ng), detail.uv_per_m);
     v.wo = v.shading.toLocal(wo_world);
     return v;
 }
@@ -168,7 +169,7 @@ SampledSpectrum PathTracer::directLight(const Vertex& v, const SpectrumTexture* 
 
 SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, const Vertex* from,
                                   double from_pdf, bool from_specular, SampledWavelengths& wl,
-                                  Sampler& sampler) const {
+                                  Sampler& sampler, RayCone cone) const {
     SampledSpectrum L(0.0f);
     // The last scattering vertex (the MIS partner of emitters the path hits): its position, the
     // pdf of the direction it sampled, and whether that was a delta lobe (then no MIS).
@@ -219,7 +220,8 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
         }
         if (!m) return L;
 
-        const Vertex vertex = makeVertex(hit, m, wo);
+        cone = cone.after(hit.t);  // where it meets this surface, and where the next ray starts
+        const Vertex vertex = makeVertex(hit, m, wo, cone.width_m);
         BsdfSample bs;
         double u_rr;
         if (m->passesShadowRays()) {
@@ -295,12 +297,14 @@ double PathTracer::deltaDirectFactor(const Light& light, const Vec3& p, const Ve
 uint64_t PathTracer::raysTracedOnThisThread() { return t_rays_traced; }
 void PathTracer::setRayLogForThisThread(RayLog* log) { t_ray_log = log; }
 
-SampledSpectrum PathTracer::radiance(const Ray& ray, SampledWavelengths& wl, Sampler& sampler) const {
-    return trace(ray, SampledSpectrum(1.0f), 0, nullptr, 0.0, false, wl, sampler);
+SampledSpectrum PathTracer::radiance(const Ray& ray, SampledWavelengths& wl, Sampler& sampler,
+                                     const RayCone& cone) const {
+    return trace(ray, SampledSpectrum(1.0f), 0, nullptr, 0.0, false, wl, sampler, cone);
 }
-SampledSpectrum PathTracer::radiance(const Ray& ray, const SampledWavelengths& wl, Sampler& sampler) const {
+SampledSpectrum PathTracer::radiance(const Ray& ray, const SampledWavelengths& wl, Sampler& sampler,
+                                     const RayCone& cone) const {
     SampledWavelengths copy = wl;
-    return radiance(ray, copy, sampler);
+    return radiance(ray, copy, sampler, cone);
 }
 
 SampledSpectrum PathTracer::irradiance(const Vec3& p, const Vec3& n, SampledWavelengths& wl,

@@ -26,6 +26,7 @@
 #include "materials/diffuse.h"
 #include "spectral/sampled_spectrum.h"
 #include "spectral/sampled_wavelengths.h"
+#include "transport/ray_cone.h"
 #include "transport/sampler.h"
 #include "transport/scene.h"
 
@@ -56,9 +57,12 @@ class PathTracer {
 
     // Radiance arriving at ray.origin from ray.direction, W/m2/sr/nm at the lanes of wl. wl may be
     // made hero-only by dispersion: estimate with the wl it leaves. The const overload works on a
-    // copy (for callers that read lane 0 only).
-    SampledSpectrum radiance(const Ray& ray, SampledWavelengths& wl, Sampler& sampler) const;
-    SampledSpectrum radiance(const Ray& ray, const SampledWavelengths& wl, Sampler& sampler) const;
+    // copy (for callers that read lane 0 only). `cone` is the ray's footprint for texture
+    // filtering (ray_cone.h): a camera pixel's spread, or a point (sensors, the default).
+    SampledSpectrum radiance(const Ray& ray, SampledWavelengths& wl, Sampler& sampler,
+                             const RayCone& cone = {}) const;
+    SampledSpectrum radiance(const Ray& ray, const SampledWavelengths& wl, Sampler& sampler,
+                             const RayCone& cone = {}) const;
 
     // Irradiance E = int L cos dw over the hemisphere around unit normal n at point p, W/m2/nm.
     // Computed as pi times the radiance reflected by a virtual white Lambertian (f = 1/pi) at p,
@@ -100,7 +104,9 @@ class PathTracer {
         Vec3 wo;                                  // local
         const SpectrumTexture* medium = nullptr;  // absorbing medium the vertex is in, if any
     };
-    Vertex makeVertex(const SurfaceHit& hit, const Material* material, const Vec3& wo_world) const;
+    // cone_width_m: the ray cone's width at the hit (0: a point), which sets at.uv_width.
+    Vertex makeVertex(const SurfaceHit& hit, const Material* material, const Vec3& wo_world,
+                      double cone_width_m = 0) const;
     // Direct light at a non-delta vertex, including MIS weights; `medium` (may be null) is the
     // absorbing medium the vertex is in.
     SampledSpectrum directLight(const Vertex& v, const SpectrumTexture* medium,
@@ -111,10 +117,10 @@ class PathTracer {
     bool unoccluded(Ray shadow, const Vec3& wi, const SampledWavelengths* wl, SampledSpectrum* t,
                     std::vector<PaneCrossing>* panes) const;
     // The loop shared by camera rays and continuations from a first vertex (`from`, or none for a
-    // camera ray).
+    // camera ray); `cone` is the first ray's.
     SampledSpectrum trace(Ray ray, SampledSpectrum beta, int depth, const Vertex* from,
                           double from_pdf, bool from_specular, SampledWavelengths& wl,
-                          Sampler& sampler) const;
+                          Sampler& sampler, RayCone cone = {}) const;
 
     const Scene& scene_;
     PathSettings settings_;

@@ -42,6 +42,8 @@ RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera
     tbb::enumerable_thread_specific<uint64_t> rays(0);
 
     const int bins = sums.binning().count();
+    // Camera rays' footprints for texture filtering: one pixel wide at every distance.
+    const RayCone pixel_cone{0.0, camera.pixelSpreadAngle_rad()};
     const double lane_step = laneStepFor(spp, scene.wavelengthSampler().activeLanes());
     tbb::parallel_for(size_t(0), tile_ids.size(), [&](size_t k) {
         const ImageTile& tile = sums.tiles()[tile_ids[k]];
@@ -61,8 +63,8 @@ RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera
                     SampledWavelengths wl =
                         scene.wavelengthSampler().sample(sampler.wavelengthU(), lane_step);
                     const Sample2D u = sampler.get2D();
-                    const SampledSpectrum L =
-                        tracer.radiance(camera.generateRay(x + u.u, y + u.v), wl, sampler);
+                    const SampledSpectrum L = tracer.radiance(
+                        camera.generateRay(x + u.u, y + u.v), wl, sampler, pixel_cone);
                     estimator.accumulateTotals(L, wl, totals);
                     estimator.accumulateBinMeans(L, wl, bin_sum.data(), bin_count.data(),
                                                  &touched);
