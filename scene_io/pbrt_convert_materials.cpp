@@ -53,7 +53,17 @@ void Converter::texture(const PbrtStatement& st) {
         const std::string wrap = p.getString("wrap", "repeat");
         if (wrap != "repeat")
             unsupported("texture wrap", st.loc, "imagemap wrap other than repeat");
-        p.getString("filter", "bilinear");
+        // pbrt-v4's filters all read its MIP pyramid at the footprint's level: "bilinear" (its
+        // default) in the level below, "trilinear" blending the two around it, as Candela's
+        // trilinear filter (the default of the JSON it becomes) does for both. "point" and "ewa"
+        // (anisotropic) have no Candela counterpart: they are filtered trilinearly too.
+        const std::string filter = p.getString("filter", "bilinear");
+        if (filter == "point" || filter == "ewa")
+            unsupported("texture filter " + filter, st.loc, "imagemap filter \"" + filter + "\"",
+                        "filtered trilinearly");
+        else if (filter != "bilinear" && filter != "trilinear")
+            fail(st.loc, "Texture \"" + name + "\": unknown filter \"" + filter +
+                             "\" (pbrt-v4 knows point, bilinear, trilinear, ewa)");
         p.getFloat("maxanisotropy", 8);
         if (p.find("mapping") && p.getString("mapping", "uv") != "uv")
             unsupported("texture mapping", st.loc, "texture mapping other than uv");

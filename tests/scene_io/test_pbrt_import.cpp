@@ -135,6 +135,35 @@ TEST_CASE("pbrt import: unsupported input is reported once per kind with file an
     CHECK(errorOf([&] { importText(text, true); }).rfind("test.pbrt:2: LightSource", 0) == 0);
 }
 
+TEST_CASE("pbrt import: imagemap filters map onto trilinear MIP mapping", "[pbrt]") {
+    auto scene = [](const std::string& filter) {
+        return "WorldBegin\nTexture \"t\" \"spectrum\" \"imagemap\" \"string filename\" "
+               "\"grey.png\" \"string filter\" \"" +
+               filter + "\"\nMaterial \"diffuse\" \"texture reflectance\" \"t\"\n"
+                        "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"point2 uv\" "
+                        "[0 0 1 0 0 1] \"integer indices\" [0 1 2]\n";
+    };
+    // pbrt-v4's bilinear (its default) and trilinear both read its MIP pyramid: Candela's default
+    // trilinear filter, so the JSON names none.
+    for (const char* f : {"bilinear", "trilinear"}) {
+        const PbrtImport got = importText(scene(f));
+        INFO(f);
+        CHECK(got.warnings.empty());
+        const json& albedo = got.scene["materials"]["material_1"]["albedo"];
+        CHECK(albedo["texture"] == "grey.png");
+        CHECK(!albedo.contains("filter"));
+    }
+    // point and ewa are reported once, with what was done.
+    const PbrtImport ewa = importText(scene("ewa"));
+    REQUIRE(ewa.warnings.size() == 1);
+    CHECK(ewa.warnings[0] ==
+          "test.pbrt:2: imagemap filter \"ewa\" is not supported (filtered trilinearly)");
+    CHECK(importText(scene("point")).warnings.size() == 1);
+    CHECK(errorOf([&] { importText(scene("ewa"), true); }).rfind("test.pbrt:2: imagemap", 0) == 0);
+    CHECK(errorOf([&] { importText(scene("lanczos")); })
+              .rfind("test.pbrt:2: Texture \"t\": unknown filter \"lanczos\"", 0) == 0);
+}
+
 TEST_CASE("pbrt import: named spectra, RGB uplifts and the conductor's reflectance as pbrt-v4",
           "[pbrt]") {
     SECTION("metal-Au-eta / -k are pbrt-v4's tables, as data/pbrt has them") {
