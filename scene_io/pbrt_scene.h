@@ -7,11 +7,12 @@
 // Units, as pbrt-v4 applies them (src/pbrt/lights.cpp, util/spectrum.cpp, paramdict.cpp):
 //   - every light spectrum s is divided by its photometric integral sum_{360..830 nm} ybar s
 //     before `scale` (for an RGB illuminant by that of the colour space's illuminant only);
-//     `power` (point: 4 pi; spot: 2 pi (1 - cos start + (cos start - cos end) / 2); area: pi A,
-//     twice for twosided, per pbrt shape, i.e. per triangle of a mesh) and `illuminance`
-//     (distant: E; infinite: E / pi; image infinite: E / k_e with pbrt's own pixel sum k_e,
-//     see pbrt_convert_lights.cpp) then fix the amount; an image infinite light becomes an
-//     "environment" light (equal_area, the light transform as its matrix);
+//     `power` (point: 4 pi; spot: 2 pi (1 - cos start + (cos start - cos end) / 2); goniometric:
+//     4 pi x the image's mean pixel; area: pi A, twice for twosided, per pbrt shape, i.e. per
+//     triangle of a mesh) and `illuminance` (distant: E; infinite: E / pi; image infinite:
+//     E / k_e with pbrt's own pixel sum k_e, see pbrt_convert_lights.cpp) then fix the amount;
+//     an image infinite light becomes an "environment" light (equal_area, the light transform
+//     as its matrix);
 //   - Candela's absolute units for the result: pbrt-v4 calls int ybar L dl = 1 "1 nit" (its
 //     comment in lights.cpp) and its `power` and `illuminance` lumens and lux, so that integral is
 //     taken as luminance in cd/m2 (intensity in cd, illuminance in lx): every imported light gets a

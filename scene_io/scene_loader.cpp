@@ -425,7 +425,8 @@ class Loader {
         }
     }
 
-    // `"isotropic"`, `"cosine"` or `{"ies": "file.ies"}` (path relative to the scene file); for an
+    // `"isotropic"`, `"cosine"`, `{"goniometric": "image", ...}` (scene_io/goniometric_image.h;
+    // needs an amount key) or `{"ies": "file.ies"}` (paths relative to the scene file); for an
     // IES file *ies_peak_cd is set to the file's peak intensity (cd, multiplier and ballast
     // factor applied), the I0 at which the distribution's shape is 1.
     std::unique_ptr<IntensityDistribution> distribution(const json& v, const JsonLoc& at,
