@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "scene_io/mesh_file.h"
 #include "scene_io/pbrt_converter.h"
 #include "spectral/constants.h"
 #include "spectral/error.h"
@@ -292,13 +293,28 @@ void Converter::shape(const PbrtStatement& st, const GraphicsState& g, const Pbr
         if (p.find("displacement")) unsupported("displacement", st.loc, "plymesh displacement");
         p.findTyped("edgelength", {"float"});
         p.finish();
+        if (state.area_light && hasPower(*state.area_light)) {
+            // pbrt-v4 gives every triangle of an emitting mesh its own light of that power, so
+            // the triangles' areas matter: read the file here and convert it as a trianglemesh.
+            TriangleMesh mesh;
+            try {
+                mesh = mergeParts(readMeshFile(path));
+            } catch (const InputError& e) {
+                fail(st.loc, p.what() + ": " + e.what());
+            }
+            const std::vector<Vec3> P = mesh.positions;
+            const std::vector<int> idx(mesh.indices.begin(), mesh.indices.end());
+            std::vector<Vec3> N;  // per vertex, from the corners (a PLY's are per vertex)
+            if (!mesh.corner_normals.empty()) {
+                N.assign(P.size(), Vec3(0, 0, 0));
+                for (size_t k = 0; k < idx.size(); ++k) N[idx[k]] = mesh.corner_normals[k];
+            }
+            triangles(p, st, state, m, P, idx, {}, N, instance_loc);
+            return;
+        }
         if (state.reverse_orientation != m.swapsHandedness())
             unsupported("ply orientation", st.loc,
                         "ReverseOrientation or a mirroring transform on a plymesh");
-        if (state.area_light && hasPower(*state.area_light))
-            unsupported("ply power", st.loc,
-                        "\"power\" on an area-light plymesh (its triangle areas are not read "
-                        "here; scale only)");
         json matrix = json::array();
         for (int r = 0; r < 4; ++r)
             for (int c = 0; c < 4; ++c) matrix.push_back(num(m.m[r][c]));

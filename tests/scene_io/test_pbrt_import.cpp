@@ -374,3 +374,37 @@ TEST_CASE("pbrt import: fuzzed scenes never crash, and every failure names a fil
     CHECK(failures > 100);
     CHECK(successes > 100);
 }
+
+TEST_CASE("pbrt import: an emitting plymesh with power gives each triangle its own power",
+          "[pbrt]") {
+    // pbrt-v4 makes one DiffuseAreaLight per triangle, each with L = power / (pi A) once the
+    // spectrum is normalised (int ybar L = 1 per unit), read as cd/m2. Two triangles of areas
+    // 2 m2 and 0.5 m2 with power 10: 10 / (2 pi) = 1.591549 and 10 / (0.5 pi) = 6.366198 cd/m2.
+    const fs::path tmp = fs::temp_directory_path() / "candela_pbrt_plymesh_power_test";
+    fs::create_directories(tmp);
+    std::ofstream(tmp / "emitter.ply") << "ply\nformat ascii 1.0\nelement vertex 6\n"
+                                          "property float x\nproperty float y\nproperty float z\n"
+                                          "element face 2\nproperty list uchar int vertex_indices\n"
+                                          "end_header\n"
+                                          "0 0 0\n2 0 0\n0 2 0\n0 0 1\n1 0 1\n0 1 1\n"
+                                          "3 0 1 2\n3 3 4 5\n";
+    std::ofstream(tmp / "scene.pbrt")
+        << "WorldBegin\nAreaLightSource \"diffuse\" \"float power\" 10\n"
+           "Shape \"plymesh\" \"string filename\" \"emitter.ply\"\n";
+    const PbrtImport got = importPbrtFile((tmp / "scene.pbrt").string());
+    const json& shapes = got.scene.at("shapes");
+    REQUIRE(shapes.size() == 2);
+    std::vector<double> nits;
+    for (const json& s : shapes) nits.push_back(s.at("emission").at("radiance").at("value"));
+    std::sort(nits.begin(), nits.end());
+    CHECK(nits[0] == Approx(10 / (2 * M_PI)).epsilon(1e-9));
+    CHECK(nits[1] == Approx(10 / (0.5 * M_PI)).epsilon(1e-9));
+    for (const std::string& w : got.warnings) CHECK(w.find("power") == std::string::npos);
+    const LoadedScene loaded = loadSceneFromDocument(got.document(), tmp.string());
+    CHECK(loaded.scene->shapeCount() == 2);
+    // A malformed PLY names the pbrt line.
+    std::ofstream(tmp / "emitter.ply") << "ply\nformat ascii 1.0\nelement vertex 3\n";
+    const std::string e = errorOf([&] { importPbrtFile((tmp / "scene.pbrt").string()); });
+    CHECK(e.find("scene.pbrt:3: Shape \"plymesh\"") != std::string::npos);
+    fs::remove_all(tmp);
+}
