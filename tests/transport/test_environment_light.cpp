@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "geometry/equal_area_sphere.h"
 #include "geometry/sampling.h"
 #include "geometry/shape.h"
 #include "materials/diffuse.h"
@@ -188,6 +189,56 @@ TEST_CASE("environment: illuminance of the map's upper hemisphere by closed form
     // sum ybar D65 (5 nm, 360-830, D65(560) = 100) is 2113.3 (CIE 15 normalisation constant
     // k = 100 / 2113.3 ... = 0.0473), so per D65(560) = 1 it is 683.002 x 105.67 = 72170 lm.
     CHECK(one.photometric_lx / kPi == Approx(683.002 * 105.67).epsilon(2e-3));
+}
+
+TEST_CASE("environment sampling: pdf per sr is the pixel's luminance over the map's total",
+          "[analytic]") {
+    // Independent of the sampler: pdf(w) = Y_p / sum_q (Y_q Omega_q) for w inside pixel p, with
+    // Y the Rec.709 luminance of the pixel's linear rgb (ITU-R BT.709: Y = 0.2126 R + 0.7152 G +
+    // 0.0722 B) and Omega the pixel's solid angle by the mapping's closed form: latlong
+    // (2 pi / w)(cos theta0 - cos theta1) with theta = pi y / h at the row edges, equal-area
+    // 4 pi / N^2. Directions at the pixel centres, by the mappings documented in
+    // environment_light.h (latlong by hand, equal-area through geometry/equal_area_sphere.h).
+    for (EnvironmentMapping mapping :
+         {EnvironmentMapping::LatLong, EnvironmentMapping::EqualArea}) {
+        const bool latlong = mapping == EnvironmentMapping::LatLong;
+        const int w = latlong ? 16 : 8, h = 8;
+        std::mt19937_64 gen(7);
+        std::uniform_real_distribution<float> uni(0.0f, 2.0f);
+        EnvironmentImage im;
+        im.width = w, im.height = h;
+        im.rgb.resize(static_cast<size_t>(w) * h * 3);
+        for (float& c : im.rgb) c = uni(gen);
+        im.rgb[(3 * w + 5) * 3 + 1] = 30.0f;  // one bright green pixel
+        auto Y = [&](int x, int y) {
+            const float* c = &im.rgb[(static_cast<size_t>(y) * w + x) * 3];
+            return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+        };
+        auto omega_sr = [&](int y) {
+            if (!latlong) return 4 * kPi / (w * h);
+            return 2 * kPi / w * (std::cos(kPi * y / h) - std::cos(kPi * (y + 1) / h));
+        };
+        double total = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) total += Y(x, y) * omega_sr(y);
+        const EnvironmentFrame frame = environmentFrameFromUp({0.3, 0.8, -0.5}, 33);
+        const auto light = makeEnv(im, mapping, frame, 1.0);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const double u = (x + 0.5) / w, v = (y + 0.5) / h;
+                Vec3 w_map;
+                if (latlong) {
+                    const double theta = kPi * v, phi = 2 * kPi * u;
+                    w_map = {std::sin(theta) * std::sin(phi), -std::sin(theta) * std::cos(phi),
+                             std::cos(theta)};
+                } else {
+                    w_map = equalAreaSquareToSphere(SquarePoint{u, v});
+                }
+                INFO("pixel " << x << ", " << y);
+                CHECK(light->pdf(frame.toWorld(w_map)) ==
+                      Approx(Y(x, y) / total).epsilon(1e-6));
+            }
+    }
 }
 
 TEST_CASE("environment sampling: chi-square against its pdf", "[statistical]") {
