@@ -189,6 +189,12 @@ TEST_CASE("environment: illuminance of the map's upper hemisphere by closed form
     // sum ybar D65 (5 nm, 360-830, D65(560) = 100) is 2113.3 (CIE 15 normalisation constant
     // k = 100 / 2113.3 ... = 0.0473), so per D65(560) = 1 it is 683.002 x 105.67 = 72170 lm.
     CHECK(one.photometric_lx / kPi == Approx(683.002 * 105.67).epsilon(2e-3));
+    // Radiometric, pinned to the published table: D65 at 5 nm (CIE 15:2004 table T.1, as in
+    // data/cie/illuminant-d65.csv), 360-830 nm, by the trapezoid rule, divided by D65(560) =
+    // 100: int D65 dl = 391.342 nm. Over the upper hemisphere (int cos dw = pi):
+    // E = pi x 391.342 = 1229.44 W/m2, for the one-pixel map and for the constant latlong map.
+    CHECK(one.radiometric_W_m2 == Approx(kPi * 391.342).epsilon(1e-4));
+    CHECK(ll.radiometric_W_m2 == Approx(kPi * 391.342).epsilon(1e-4));
 }
 
 TEST_CASE("environment sampling: pdf per sr is the pixel's luminance over the map's total",
