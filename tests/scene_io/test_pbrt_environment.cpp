@@ -107,12 +107,16 @@ std::string quadScene(const std::string& light) {
            "Shape \"bilinearmesh\" \"point3 P\" [-50 0 -50  50 0 -50  -50 0 50  50 0 50]\n";
 }
 
-void checkTwin(const std::string& light, double expected_cd_m2) {
+// Within 4 standard errors of the estimate plus `allowance` (a fraction of the expected value:
+// the documented bias of the closed form, 0.1% for the horizon pixels and the centre sum). The
+// standard error is kept below 0.2% so that 4 sigma + 0.1% < 1%: a 1% error fails.
+void checkTwin(const std::string& light, double expected_cd_m2, double allowance = 1e-3) {
     const Mean m = renderMean(quadScene(light), 128);
     INFO("expected " << expected_cd_m2 << " cd/m2, Candela " << m.mean << " +- "
                      << m.standard_error);
-    CHECK(std::abs(m.mean - expected_cd_m2) < 0.02 * expected_cd_m2);
-    CHECK(m.standard_error < 0.005 * expected_cd_m2);
+    CHECK(std::abs(m.mean - expected_cd_m2) <
+          4 * m.standard_error + allowance * expected_cd_m2);
+    CHECK(m.standard_error < 0.002 * expected_cd_m2);
 }
 
 }  // namespace
