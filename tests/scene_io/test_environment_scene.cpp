@@ -145,6 +145,11 @@ TEST_CASE("environment scene: bad input names file, key and line", "[io]") {
     const std::string inf = writeMap("inf.exr", 8, 4, [](int x, int) {
         return std::array<float, 3>{1, 1, x == 1 ? INFINITY : 1.0f};
     });
+    // A NaN in the green channel of a pixel below the horizon, under an illuminance amount
+    // (whose integral only reads the upper half): still rejected, by the loader.
+    const std::string nan_low = writeMap("nan_low.exr", 8, 4, [](int x, int y) {
+        return std::array<float, 3>{1, x == 2 && y == 3 ? NAN : 1.0f, 1};
+    });
     const std::string black_top = writeMap("black_top.exr", 8, 4, [](int, int y) {
         const float v = y < 2 ? 0.0f : 1.0f;
         return std::array<float, 3>{v, v, v};
@@ -159,16 +164,19 @@ TEST_CASE("environment scene: bad input names file, key and line", "[io]") {
         {R"("file": ")" + ok + R"(", "mapping": "equal_area", )" + R, "lights[0].mapping",
          "square"},
         {R"("file": ")" + ok + R"(", "mapping": "cube", )" + R, "lights[0].mapping", "cube"},
-        {R"("file": ")" + neg + R"(", )" + R, "lights[0].file", "pixel (3, 2)"},
-        {R"("file": ")" + nan + R"(", )" + R, "lights[0].file", "pixel (5, 0)"},
-        {R"("file": ")" + inf + R"(", )" + R, "lights[0].file", "pixel (1, 0)"},
+        // Bad pixels: the message names the image file and the pixel (x from the left, y from
+        // the top), under the JSON file, line and key.
+        {R"("file": ")" + neg + R"(", )" + R, "lights[0].file", "negative.exr\": pixel (3, 2)"},
+        {R"("file": ")" + nan + R"(", )" + R, "lights[0].file", "nan.exr\": pixel (5, 0)"},
+        {R"("file": ")" + inf + R"(", )" + R, "lights[0].file", "inf.exr\": pixel (1, 0)"},
+        {R"("file": ")" + nan_low + R"(", "illuminance": {"value": 10, "unit": "lx"})",
+         "lights[0].file", "nan_low.exr\": pixel (2, 3)"},
         {R"("file": ")" + ok + R"(", "radiance": {"value": -1, "unit": "cd/m2"})",
          "lights[0].radiance", ""},
         {R"("file": ")" + ok + R"(", "radiance": {"value": 1, "unit": "lx"})", "lights[0].radiance",
          "unit"},
         {R"("file": ")" + ok + R"(", "illuminance": {"value": 1, "unit": "W/m2/nm"})",
          "lights[0].illuminance.unit", "lx or W/m2"},
-        {R"("file": ")" + ok + R"(", "illuminance": {"value": NaN, "unit": "lx"})", "", ""},
         {R"("file": ")" + ok + R"(", )" + R + R"(, "illuminance": {"value": 1, "unit": "lx"})",
          "lights[0].illuminance", "exactly one"},
         {R"("file": ")" + ok + R"(")", "lights[0]", "exactly one amount"},
