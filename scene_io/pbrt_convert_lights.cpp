@@ -205,10 +205,37 @@ json Converter::imageInfiniteLight(Params& p, const PbrtStatement& st, double sc
                              "horizon (+z)");
         radiance_nits *= e_v / k_e;
     }
+    // The light's axes in the world: the columns of the CTM's linear part. A rotation, mirrored
+    // or uniformly scaled, maps directions exactly as pbrt-v4's normalize(M^-1 w); under a
+    // non-uniform scale or shear pbrt-v4 bends the map's directions, which one frame can't: keep
+    // the pole (light +z, the illuminance hemisphere), orthonormalise x against it, y = z x x
+    // with the transform's handedness, and report it.
     const PbrtMatrix& c = gs_.ctm;
+    auto column = [&](int i) { return Vec3(c.m[0][i], c.m[1][i], c.m[2][i]); };
+    Vec3 a[3] = {column(0), column(1), column(2)};
+    const double det = dot(a[0], cross(a[1], a[2]));
+    if (!(std::abs(det) > 0) || !std::isfinite(det))
+        fail(st.loc, p.what() + ": the light transform is singular");
+    const double s2 = std::pow(std::abs(det), 2.0 / 3.0);
+    bool rotation = true;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (std::abs(dot(a[i], a[j]) / s2 - (i == j ? 1.0 : 0.0)) > 1e-6) rotation = false;
+    if (!rotation) {
+        const Vec3 z = normalize(a[2]), x = normalize(a[0] - z * dot(a[0], z));
+        Vec3 y = cross(z, x);
+        if (dot(y, a[1]) < 0) y = -y;
+        a[0] = x, a[1] = y, a[2] = z;
+        unsupported("infinite light transform", st.loc,
+                    "an image infinite light under a transform with non-uniform scale or shear "
+                    "(pbrt-v4 looks up its image at normalize(M^-1 w), bending the map)",
+                    "drawn with the transform orthonormalised (its +z axis kept)");
+    }
     json matrix = json::array();
-    for (int r = 0; r < 3; ++r)
-        matrix.push_back(json::array({num(c.m[r][0]), num(c.m[r][1]), num(c.m[r][2])}));
+    for (int r = 0; r < 3; ++r) {
+        auto at = [&](const Vec3& v) { return r == 0 ? v.x : r == 1 ? v.y : v.z; };
+        matrix.push_back(json::array({num(at(a[0])), num(at(a[1])), num(at(a[2]))}));
+    }
     return {{"type", "environment"},
             {"file", relativePath(path)},
             {"mapping", "equal_area"},

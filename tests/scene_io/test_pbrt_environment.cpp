@@ -205,3 +205,39 @@ TEST_CASE("pbrt twin: image infinite light with illuminance", "[pbrt][twin]") {
         "  \"float illuminance\" 1000\n",
         500 / M_PI);
 }
+
+TEST_CASE("pbrt import: an image infinite light under non-uniform scale is orthonormalised",
+          "[pbrt]") {
+    // "Scale 1 3 1" then "Rotate -90 1 0 0": the CTM's columns (light x, y, z in the world) are
+    // (1, 0, 0), (0, 0, -3), (0, 3, 0): orthogonal but of unequal length. Orthonormalised, with
+    // the pole kept, the frame is x = (1, 0, 0), z = (0, 1, 0), y = z x x = (0, 0, -1) (the sign
+    // of the transform's y column): the same frame as the rotation alone. Reported, and the
+    // written scene loads (the loader takes only rotations, mirrored or uniformly scaled).
+    const std::string text =
+        "WorldBegin\nScale 1 3 1\nRotate -90 1 0 0\n"
+        "LightSource \"infinite\" \"string filename\" \"sky_ea.exr\" \"float scale\" 3\n";
+    const PbrtImport got = importText(text);
+    REQUIRE(got.warnings.size() == 1);
+    CHECK_THAT(got.warnings[0], Contains("test.pbrt:4") && Contains("non-uniform scale"));
+    const auto& m = got.scene["lights"][0]["matrix"];
+    const double expected[3][3] = {{1, 0, 0}, {0, 0, 1}, {0, -1, 0}};
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+            CHECK(m[r][c].get<double>() == Approx(expected[r][c]).margin(1e-12));
+    CHECK_NOTHROW(loadSceneFromDocument(got.document(), dir().string()));
+    CHECK_THAT(errorOf([&] { importText(text, true); }), Contains("non-uniform scale"));
+    // A shear (a non-orthogonal CTM): the pole kept along the z column, x orthogonalised to it.
+    const PbrtImport sheared = importText(
+        "WorldBegin\nTransform [1 0 0 0  0.5 1 0 0  0 0 2 0  0 0 0 1]\n"
+        "LightSource \"infinite\" \"string filename\" \"sky_ea.exr\"\n");
+    REQUIRE(sheared.warnings.size() == 1);
+    const auto& s = sheared.scene["lights"][0]["matrix"];
+    CHECK(s[2][2].get<double>() == Approx(1));  // z column (0, 0, 1): the pole
+    CHECK_NOTHROW(loadSceneFromDocument(sheared.document(), dir().string()));
+    // A uniform scale maps directions exactly: written as is, not reported.
+    const PbrtImport uniform = importText(
+        "WorldBegin\nScale 2 2 2\n"
+        "LightSource \"infinite\" \"string filename\" \"sky_ea.exr\"\n");
+    CHECK(uniform.warnings.empty());
+    CHECK(uniform.scene["lights"][0]["matrix"][1][1].get<double>() == Approx(2));
+}
