@@ -14,6 +14,7 @@
 #include <functional>
 #include <string>
 
+#include "mean_luminance.h"
 #include "scene_io/pbrt_scene.h"
 #include "scene_io/scene_loader.h"
 #include "spectral/error.h"
@@ -67,32 +68,11 @@ std::string errorOf(const std::function<void()>& f) {
     return "(no error)";
 }
 
-// Mean luminance (cd/m2) of the picture and its standard error from the pixel scatter.
-struct Mean {
-    double mean = 0, standard_error = 0;
-};
-Mean renderMean(const std::string& text, int spp) {
+// Mean luminance (cd/m2) of the imported picture and its standard error (mean_luminance.h).
+test::MeanLuminance renderMean(const std::string& text, int spp) {
     const PbrtImport imported = importText(text);
-    const LoadedScene s = loadSceneFromDocument(imported.document(), dir().string());
-    const CameraSpec& c = *s.camera;
-    const PerspectiveCamera camera(c.from, c.to, c.up, c.fov_deg, c.width, c.height);
-    const SpectralEstimator estimator(s.spectral.min_nm, s.spectral.max_nm, 10);
-    Film film(c.width, c.height, estimator);
-    PathSettings path;
-    path.max_depth = s.max_depth;
-    path.sampler = s.sampler;
-    renderCamera(*s.scene, camera, path, spp, 1, 0, film);
-    double sum = 0, sum2 = 0;
-    const int n = c.width * c.height;
-    for (int y = 0; y < c.height; ++y)
-        for (int x = 0; x < c.width; ++x) {
-            const double v = film.value(x, y, SpectralEstimator::kPhotometric);
-            sum += v, sum2 += v * v;
-        }
-    Mean m;
-    m.mean = sum / n;
-    m.standard_error = std::sqrt(std::max(0.0, sum2 / n - m.mean * m.mean) / (n - 1));
-    return m;
+    return test::renderMeanLuminance(loadSceneFromDocument(imported.document(), dir().string()),
+                                     spp);
 }
 
 // A matte quad of reflectance 0.5 at y = 0 filling the picture (100 m wide, seen from 1 m above
@@ -111,11 +91,10 @@ std::string quadScene(const std::string& light) {
 // the documented bias of the closed form, 0.1% for the horizon pixels and the centre sum). The
 // standard error is kept below 0.2% so that 4 sigma + 0.1% < 1%: a 1% error fails.
 void checkTwin(const std::string& light, double expected_cd_m2, double allowance = 1e-3) {
-    const Mean m = renderMean(quadScene(light), 128);
+    const test::MeanLuminance m = renderMean(quadScene(light), 128);
     INFO("expected " << expected_cd_m2 << " cd/m2, Candela " << m.mean << " +- "
                      << m.standard_error);
-    CHECK(std::abs(m.mean - expected_cd_m2) <
-          4 * m.standard_error + allowance * expected_cd_m2);
+    CHECK(std::abs(m.mean - expected_cd_m2) < 4 * m.standard_error + allowance * expected_cd_m2);
     CHECK(m.standard_error < 0.002 * expected_cd_m2);
 }
 

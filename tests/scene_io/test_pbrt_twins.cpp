@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "mean_luminance.h"
 #include "picture_io/image_file.h"
 #include "scene_io/pbrt_scene.h"
 #include "scene_io/scene_loader.h"
@@ -23,35 +24,10 @@ namespace {
 
 const fs::path kDir = fs::path(CANDELA_TEST_DATA_DIR) / "scene_io" / "pbrt";
 
-struct MeanLuminance {
-    double mean = 0, standard_error = 0;
-};
-
-// Mean over the picture of the per-pixel luminance (cd/m2), and its standard error from the
-// pixel-to-pixel scatter (an upper bound on the Monte Carlo error of the mean: the picture's own
-// structure adds to the scatter).
 LoadedScene loadText(const std::string& text);
-
-MeanLuminance renderMean(const LoadedScene& s, int spp, uint64_t seed = 1) {
-    const CameraSpec& c = *s.camera;
-    const PerspectiveCamera camera(c.from, c.to, c.up, c.fov_deg, c.width, c.height);
-    const SpectralEstimator estimator(s.spectral.min_nm, s.spectral.max_nm, 10);
-    Film film(c.width, c.height, estimator);
-    PathSettings path;
-    path.max_depth = s.max_depth;
-    path.sampler = s.sampler;
-    renderCamera(*s.scene, camera, path, spp, seed, 0, film);
-    double sum = 0, sum2 = 0;
-    const int n = c.width * c.height;
-    for (int y = 0; y < c.height; ++y)
-        for (int x = 0; x < c.width; ++x) {
-            const double v = film.value(x, y, SpectralEstimator::kPhotometric);
-            sum += v, sum2 += v * v;
-        }
-    MeanLuminance m;
-    m.mean = sum / n;
-    m.standard_error = std::sqrt(std::max(0.0, sum2 / n - m.mean * m.mean) / (n - 1));
-    return m;
+using test::MeanLuminance;
+MeanLuminance renderMean(const LoadedScene& s, int spp) {
+    return test::renderMeanLuminance(s, spp);
 }
 
 // Mean luminance of a centred camera's picture over a floor lit on axis: the mean over pixel
