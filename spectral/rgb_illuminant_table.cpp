@@ -45,15 +45,12 @@ RgbIlluminantBlend RgbIlluminantTable::blend(float r, float g, float b) const {
 
 double RgbIlluminantTable::reflectanceFactor(const RgbIlluminantBlend& b, double lambda_nm) const {
     if (b.scale == 0) return 0.0;
-    // sigmoidReflectance's model written out once per wavelength for the four nodes: the
-    // normalised wavelength is shared and no node is a constant 0 or 1 (c2 = +-inf), since every
-    // node's largest channel is 0.5.
-    const double t = (lambda_nm - kSigmoidCentre_nm) / kSigmoidHalfWidth_nm;
+    // sigmoidReflectance for the four nodes, the normalised wavelength computed once.
+    const double t = sigmoidNormalisedWavelength(lambda_nm);
     double s = 0;
     for (int i = 0; i < 4; ++i) {
         if (b.weight[i] == 0) continue;
-        const SigmoidCoefficients& c = nodes_[b.node[i]];
-        s += b.weight[i] * sigmoid((c.c0 * t + c.c1) * t + c.c2);
+        s += b.weight[i] * sigmoid(sigmoidQuadratic(nodes_[b.node[i]], t));
     }
     return b.scale * s;
 }

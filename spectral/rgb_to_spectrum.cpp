@@ -17,16 +17,6 @@
 namespace candela {
 namespace {
 
-double normalisedWavelength(double lambda_nm) {
-    return (lambda_nm - kSigmoidCentre_nm) / kSigmoidHalfWidth_nm;
-}
-
-double quadratic(const SigmoidCoefficients& c, double t) {
-    // c0 = c1 = 0 with an infinite c2 must not produce inf * 0.
-    if (c.c0 == 0 && c.c1 == 0) return c.c2;
-    return (c.c0 * t + c.c1) * t + c.c2;
-}
-
 // S'(x) = 1 / (2 (1 + x^2)^(3/2)).
 double sigmoidDerivative(double x) {
     if (std::fabs(x) > 1e100) return 0.0;
@@ -70,7 +60,7 @@ const D65RgbWeights& d65RgbWeights() {
             const double s = d65(l) * hi_w;
             xyz.push_back(Vec3d{{obs.x(l) * s, obs.y(l) * s, obs.z(l) * s}});
             y_white += obs.y(l) * s;
-            out.t.push_back(normalisedWavelength(l));
+            out.t.push_back(sigmoidNormalisedWavelength(l));
         }
         const Mat3& to_rgb = rec709().xyz_to_rgb;
         for (const Vec3d& v : xyz) {
@@ -90,7 +80,7 @@ Vec3d evaluate(const SigmoidCoefficients& c, Mat3* jacobian) {
     Mat3 jac = Mat3::diagonal(0, 0, 0);
     for (size_t i = 0; i < d.t.size(); ++i) {
         const double t = d.t[i];
-        const double x = quadratic(c, t);
+        const double x = sigmoidQuadratic(c, t);
         const double s = sigmoid(x);
         const Vec3d& w = d.w[i];
         for (int k = 0; k < 3; ++k) rgb[k] += w[k] * s;
@@ -200,7 +190,7 @@ double sigmoid(double x) {
 }
 
 double sigmoidReflectance(const SigmoidCoefficients& c, double lambda_nm) {
-    return sigmoid(quadratic(c, normalisedWavelength(lambda_nm)));
+    return sigmoid(sigmoidQuadratic(c, sigmoidNormalisedWavelength(lambda_nm)));
 }
 
 std::array<double, 3> paperCoefficients(const SigmoidCoefficients& c) {
@@ -212,21 +202,21 @@ std::array<double, 3> paperCoefficients(const SigmoidCoefficients& c) {
 }
 
 double SigmoidSpectrumFunction::maxValue(double min_nm, double max_nm) const {
-    const double a = normalisedWavelength(min_nm), b = normalisedWavelength(max_nm);
-    double best = std::max(quadratic(c_, a), quadratic(c_, b));
+    const double a = sigmoidNormalisedWavelength(min_nm), b = sigmoidNormalisedWavelength(max_nm);
+    double best = std::max(sigmoidQuadratic(c_, a), sigmoidQuadratic(c_, b));
     if (c_.c0 < 0) {  // a maximum at the vertex
         const double v = -c_.c1 / (2.0 * c_.c0);
-        if (v > a && v < b) best = std::max(best, quadratic(c_, v));
+        if (v > a && v < b) best = std::max(best, sigmoidQuadratic(c_, v));
     }
     return sigmoid(best);
 }
 
 double SigmoidSpectrumFunction::minValue(double min_nm, double max_nm) const {
-    const double a = normalisedWavelength(min_nm), b = normalisedWavelength(max_nm);
-    double best = std::min(quadratic(c_, a), quadratic(c_, b));
+    const double a = sigmoidNormalisedWavelength(min_nm), b = sigmoidNormalisedWavelength(max_nm);
+    double best = std::min(sigmoidQuadratic(c_, a), sigmoidQuadratic(c_, b));
     if (c_.c0 > 0) {  // a minimum at the vertex
         const double v = -c_.c1 / (2.0 * c_.c0);
-        if (v > a && v < b) best = std::min(best, quadratic(c_, v));
+        if (v > a && v < b) best = std::min(best, sigmoidQuadratic(c_, v));
     }
     return sigmoid(best);
 }

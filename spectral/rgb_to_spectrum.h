@@ -40,6 +40,16 @@ struct SigmoidCoefficients {
     double c0 = 0, c1 = 0, c2 = 0;
 };
 
+// The normalised wavelength t of lambda (dimensionless; [-1, 1] over 360-830 nm).
+inline double sigmoidNormalisedWavelength(double lambda_nm) {
+    return (lambda_nm - kSigmoidCentre_nm) / kSigmoidHalfWidth_nm;
+}
+// The quadratic c0 t^2 + c1 t + c2 (c0 = c1 = 0 with an infinite c2 gives c2, not inf * 0).
+inline double sigmoidQuadratic(const SigmoidCoefficients& c, double t) {
+    if (c.c0 == 0 && c.c1 == 0) return c.c2;
+    return (c.c0 * t + c.c1) * t + c.c2;
+}
+
 // S(x) above, evaluated without cancellation for x < 0; S(+-inf) = 1, 0.
 double sigmoid(double x);
 // R(lambda) for the coefficients, dimensionless in [0, 1].

@@ -7,16 +7,21 @@
 #include "geometry/equal_area_sphere.h"
 #include "spectral/named_spectra.h"
 #include "spectral/photometry.h"
+#include "spectral/rgb_colorspace.h"
 
 namespace candela {
 namespace {
 
-// Rec.709 luminance of a linear rgb (the Y row of its RGB -> XYZ matrix): the sampling weight.
+// Rec.709 luminance of a linear rgb, the Y row of rec709().rgb_to_xyz (the importer's weights
+// too): the sampling weight.
 double luminance709(const float* rgb) {
-    return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+    static const Mat3& m = rec709().rgb_to_xyz;
+    return m.m[1][0] * rgb[0] + m.m[1][1] * rgb[1] + m.m[1][2] * rgb[2];
 }
 
-void checkImage(const EnvironmentImage& image, EnvironmentMapping mapping) {
+// The image's shape only: its pixels are validated once, by the scene loader
+// (scene_io/scene_environment.cpp), which names the file, key and pixel.
+void checkShape(const EnvironmentImage& image, EnvironmentMapping mapping) {
     if (image.width <= 0 || image.height <= 0 ||
         image.rgb.size() != static_cast<size_t>(image.width) * image.height * 3)
         throw std::invalid_argument("environment image is empty or its size is inconsistent");
@@ -24,15 +29,6 @@ void checkImage(const EnvironmentImage& image, EnvironmentMapping mapping) {
         throw std::invalid_argument("an equal_area environment image must be square, not " +
                                     std::to_string(image.width) + " x " +
                                     std::to_string(image.height));
-    for (size_t i = 0; i < image.rgb.size(); ++i) {
-        const float v = image.rgb[i];
-        if (!(v >= 0) || !std::isfinite(v)) {
-            const size_t p = i / 3;
-            throw std::invalid_argument(
-                "environment image pixel (" + std::to_string(p % image.width) + ", " +
-                std::to_string(p / image.width) + ") has a negative or non-finite value");
-        }
-    }
 }
 
 // cos theta at the latlong row boundaries theta = pi j / height, j = 0 ... height.
@@ -64,21 +60,28 @@ EnvironmentFrame environmentFrameFromUp(const Vec3& up_in, double rotate_deg) {
 }
 
 EnvironmentLight::EnvironmentLight(EnvironmentImage image, EnvironmentMapping mapping,
-                                   const EnvironmentFrame& frame, double radiance_factor,
+                                   const EnvironmentFrame& frame, double radiance_scale_W_m2_sr_nm,
                                    double min_nm, double max_nm)
     : image_(std::move(image)),
       mapping_(mapping),
       frame_(frame),
       table_(RgbIlluminantTable::instance()),
-      d65_times_factor_(namedSpectrum("D65").scaled(radiance_factor), min_nm, max_nm) {
-    checkImage(image_, mapping_);
+      d65_times_factor_(namedSpectrum("D65").scaled(radiance_scale_W_m2_sr_nm), min_nm, max_nm) {
+    checkShape(image_, mapping_);
     if (mapping_ == EnvironmentMapping::LatLong) row_cos_ = rowBoundaryCosines(image_.height);
     // Luminance x solid angle per pixel: the radiance the light sends through that pixel.
     std::vector<double> w(static_cast<size_t>(image_.width) * image_.height);
     for (int y = 0; y < image_.height; ++y) {
         const double omega = pixelSolidAngle_sr(y);
-        for (int x = 0; x < image_.width; ++x)
-            w[static_cast<size_t>(y) * image_.width + x] = luminance709(image_.at(x, y)) * omega;
+        for (int x = 0; x < image_.width; ++x) {
+            const double Y = luminance709(image_.at(x, y));
+            // A cheap guard (a NaN or inf channel makes Y so); the loader checks each channel.
+            if (!(Y >= 0) || !std::isfinite(Y))
+                throw std::invalid_argument("environment image pixel (" + std::to_string(x) + ", " +
+                                            std::to_string(y) +
+                                            ") has a negative or non-finite luminance");
+            w[static_cast<size_t>(y) * image_.width + x] = Y * omega;
+        }
     }
     distribution_ = PiecewiseConstant2D(w, image_.width, image_.height);
 }
@@ -167,7 +170,7 @@ LightSample EnvironmentLight::sample(const Vec3&, const Vec3&, const SampledWave
 EnvironmentIlluminance environmentUpperIlluminance(const EnvironmentImage& image,
                                                    EnvironmentMapping mapping, double min_nm,
                                                    double max_nm) {
-    checkImage(image, mapping);
+    checkShape(image, mapping);
     const RgbIlluminantTable& table = RgbIlluminantTable::instance();
     // Per table node: the integrals of R_i(lambda) D65(lambda).
     const Spectrum d65 = namedSpectrum("D65");

@@ -40,7 +40,7 @@ namespace candela {
 enum class EnvironmentMapping { LatLong, EqualArea };
 
 // An RGB image in memory: width x height pixels, rows from the top, 3 floats each (linear
-// Rec.709, finite and >= 0; checked by the constructor below).
+// Rec.709, finite and >= 0: checked by the scene loader).
 struct EnvironmentImage {
     int width = 0, height = 0;
     std::vector<float> rgb;
@@ -69,10 +69,11 @@ struct EnvironmentPixel {
 
 class EnvironmentLight final : public Light {
   public:
-    // radiance_factor: k above (W/m2/sr/nm per unit of D65). std::invalid_argument on an empty
-    // image, a non-square equal_area image, or a negative or non-finite pixel.
+    // radiance_scale_W_m2_sr_nm: k above (W/m2/sr/nm per unit of D65). std::invalid_argument on
+    // an empty image, a non-square equal_area image, or a pixel of negative or non-finite
+    // luminance (the scene loader checks every channel first, with file, key and pixel).
     EnvironmentLight(EnvironmentImage image, EnvironmentMapping mapping,
-                     const EnvironmentFrame& frame, double radiance_factor, double min_nm,
+                     const EnvironmentFrame& frame, double radiance_scale_W_m2_sr_nm, double min_nm,
                      double max_nm);
 
     LightSample sample(const Vec3& p, const Vec3& n, const SampledWavelengths& wl, double u1,
@@ -84,15 +85,12 @@ class EnvironmentLight final : public Light {
     // The pdf per sr with which sample() picks wi (0 where the map is black).
     double pdf(const Vec3& wi) const;
 
-    EnvironmentMapping mapping() const { return mapping_; }
-    const EnvironmentImage& image() const { return image_; }
+  private:
     EnvironmentPixel pixelOf(const Vec3& w_map) const;
     // The direction (map frame) at fractions (fx, fy) in [0,1)^2 inside a pixel, uniform in
     // solid angle within it (fx, fy = 1/2: near its centre).
     Vec3 directionIn(int x, int y, double fx, double fy) const;
     double pixelSolidAngle_sr(int y) const;
-
-  private:
     SampledSpectrum radianceOfPixel(const EnvironmentPixel& px, const SampledWavelengths& wl) const;
     double pdfOfPixel(const EnvironmentPixel& px) const;
 

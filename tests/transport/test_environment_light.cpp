@@ -241,8 +241,10 @@ TEST_CASE("environment sampling: pdf per sr is the pixel's luminance over the ma
                     w_map = equalAreaSquareToSphere(SquarePoint{u, v});
                 }
                 INFO("pixel " << x << ", " << y);
+                // BT.709 rounds the weights to 4 digits; Candela takes them from its Rec.709
+                // matrix (0.212639, 0.715169, 0.072192): they agree to 2e-4 relative.
                 CHECK(light->pdf(frame.toWorld(w_map)) ==
-                      Approx(Y(x, y) / total).epsilon(1e-6));
+                      Approx(Y(x, y) / total).epsilon(5e-4));
             }
     }
 }
