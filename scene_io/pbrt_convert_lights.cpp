@@ -155,11 +155,13 @@ json Converter::goniometric(Params& p, const PbrtStatement& st, double scale) {
 // scale' x RGBIlluminantSpectrum(rgb clamped at 0), nearest lookup, direction in the light's
 // frame w_light = normalize(renderFromLight^-1 w). scale' = scale / SpectrumToPhotometric(D65),
 // so rgb (1, 1, 1) has int ybar L = scale "nits" = Candela's `radiance` in cd/m2 (pbrt_scene.h);
-// with "illuminance" E_v, scale' *= E_v / k_e where pbrt sums over the pixel centres with
-// w.z > 0: k_e = 2 pi / (width height) sum_pixels sum_c rgb_c lum_c w.z, lum the colour space's
-// luminance row (unclamped values). Reproduced as written: each pixel subtends 4 pi / (width
-// height), so a map's true upper-hemisphere illuminance is twice that k_e and the imported light,
-// as pbrt-v4 renders it, gives 2 E_v on a plane facing the light's +z (README).
+// with "illuminance" E_v, scale' *= E_v / illuminance_per_scale_lx, pbrt's sum over the pixel
+// centres with w.z > 0:
+//     illuminance_per_scale_lx = 2 pi / (width height) sum_pixels sum_c rgb_c lum_c w.z,
+// lum the colour space's luminance row (unclamped values). Reproduced as written: each pixel
+// subtends 4 pi / (width height), so a map's true upper-hemisphere illuminance is twice that
+// sum and the imported light, as pbrt-v4 renders it, gives 2 E_v on a plane facing the light's
+// +z (README).
 json Converter::imageInfiniteLight(Params& p, const PbrtStatement& st, double scale) {
     const std::string file = p.getString("filename", "");
     if (p.find("L"))
@@ -189,21 +191,21 @@ json Converter::imageInfiniteLight(Params& p, const PbrtStatement& st, double sc
     if (e_v > 0) {
         const Mat3& m = rec709().rgb_to_xyz;
         const double lum[3] = {m.m[1][0], m.m[1][1], m.m[1][2]};
-        double k_e = 0;
+        double illuminance_per_scale_lx = 0;
         for (int y = 0; y < image.height; ++y)
             for (int x = 0; x < image.width; ++x) {
                 const Vec3 w = equalAreaSquareToSphere(
                     SquarePoint{(x + 0.5) / image.width, (y + 0.5) / image.height});
                 if (w.z <= 0) continue;
                 const float* rgb = image.at(x, y);
-                for (int c = 0; c < 3; ++c) k_e += rgb[c] * lum[c] * w.z;
+                for (int c = 0; c < 3; ++c) illuminance_per_scale_lx += rgb[c] * lum[c] * w.z;
             }
-        k_e *= 2 * kPi / (static_cast<double>(image.width) * image.height);
-        if (!(k_e > 0))
+        illuminance_per_scale_lx *= 2 * kPi / (static_cast<double>(image.width) * image.height);
+        if (!(illuminance_per_scale_lx > 0))
             fail(st.loc, p.what() +
                              ": \"illuminance\" with an image that is black above its "
                              "horizon (+z)");
-        radiance_nits *= e_v / k_e;
+        radiance_nits *= e_v / illuminance_per_scale_lx;
     }
     // The light's axes in the world: the columns of the CTM's linear part. A rotation, mirrored
     // or uniformly scaled, maps directions exactly as pbrt-v4's normalize(M^-1 w); under a

@@ -61,7 +61,8 @@ EnvironmentFrame frameFromMatrix(const SceneContext& ctx, const json& v, const J
 }  // namespace
 
 std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx, const json& v,
-                                                        const JsonLoc& at, double lo, double hi) {
+                                                        const JsonLoc& at, double min_nm,
+                                                        double max_nm) {
     ctx.checkKeys(v, at,
                   {"type", "file", "mapping", "up", "rotate_deg", "matrix", "radiance",
                    "illuminance", "clamp_negative"});
@@ -133,9 +134,10 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
     double factor = 0;  // k: a pixel of rgb (1, 1, 1) radiates k D65 W/m2/sr/nm
     try {
         if (by_radiance) {
-            factor = amountScaleFactor(namedSpectrum("D65"), q, amount, lo, hi);
+            factor = amountScaleFactor(namedSpectrum("D65"), q, amount, min_nm, max_nm);
         } else {
-            const EnvironmentIlluminance e = environmentUpperIlluminance(image, mapping, lo, hi);
+            const EnvironmentIlluminance e =
+                environmentUpperIlluminance(image, mapping, min_nm, max_nm);
             const bool lux = unitKind(q, amount.unit) == UnitKind::Photometric;
             const double per_unit = lux ? e.photometric_lx : e.radiometric_W_m2;
             if (!(per_unit > 0))
@@ -147,7 +149,8 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
     } catch (const InputError& e) {
         ctx.fail(at.key(key), e.what());
     }
-    return std::make_unique<EnvironmentLight>(std::move(image), mapping, frame, factor, lo, hi);
+    return std::make_unique<EnvironmentLight>(std::move(image), mapping, frame, factor, min_nm,
+                                              max_nm);
 }
 
 }  // namespace candela
