@@ -1,11 +1,13 @@
 // What image textures cost (scene_io/image_texture.h): the sigmoid fit made once per distinct
-// texel colour at load time, the load of an N x N texture (512 by default) with few and with many
-// distinct colours, level 0 only ("bilinear", as before MIP maps) and with the MIP pyramid
-// ("trilinear"), and the per-lookup cost of the filtered spectral lookups against a constant
-// albedo. Never asserted anywhere.
+// texel colour at load time, the load of an N x N texture (512 by default) with few distinct
+// colours, like a photograph and with nearly every texel its own colour, level 0 only
+// ("bilinear", as before MIP maps) and with the MIP pyramid ("trilinear"), and the per-lookup
+// cost of the filtered spectral lookups against a constant albedo. Never asserted anywhere.
 //
 //   build/bench/bench_textures [--size N] [--noise-size N]
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -33,23 +35,37 @@ double uniform() {
     return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
 }
 
-std::string writeTexture(int size, bool noise) {
+// Bands: 16 colours. Photo: like a photograph, a smooth colour field (a few slow waves per
+// channel) with sensor-like noise of about 2 code values. Noise: nearly every texel its own colour.
+enum class Kind { Bands, Photo, Noise };
+const char* nameOf(Kind kind) {
+    return kind == Kind::Bands ? "bands" : kind == Kind::Photo ? "photo" : "noise";
+}
+
+std::string writeTexture(int size, Kind kind) {
     Rgb8Image img;
     img.width = img.height = size;
     img.rgb.resize(static_cast<size_t>(size) * size * 3);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x)
             for (int k = 0; k < 3; ++k) {
-                // Noise: nearly every texel its own colour. Bands: 16 colours.
-                const double v =
-                    noise ? uniform() : ((x / (size / 4)) * 4 + y / (size / 4)) / 16.0 + 0.01 * k;
+                double v = 0;
+                if (kind == Kind::Bands) {
+                    v = ((x / (size / 4)) * 4 + y / (size / 4)) / 16.0 + 0.01 * k;
+                } else if (kind == Kind::Noise) {
+                    v = uniform();
+                } else {
+                    const double u = static_cast<double>(x) / size, w = static_cast<double>(y) / size;
+                    v = 0.45 + 0.2 * std::sin(6.1 * u + 2.0 * k) * std::cos(4.3 * w - k) +
+                        0.15 * std::sin(17.0 * (u + w) + 1.3 * k) +
+                        (uniform() + uniform() + uniform() - 1.5) * 4.0 / 255;
+                }
                 img.rgb[(static_cast<size_t>(y) * size + x) * 3 + k] =
-                    static_cast<std::uint8_t>(std::min(255.0, v * 255));
+                    static_cast<std::uint8_t>(std::clamp(v * 255, 0.0, 255.0));
             }
-    const std::string path =
-        (std::filesystem::temp_directory_path() /
-         (std::string("candela-bench-texture-") + (noise ? "noise" : "bands") + ".png"))
-            .string();
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              (std::string("candela-bench-texture-") + nameOf(kind) + ".png"))
+                                 .string();
     writePng(path, img, true);
     return path;
 }
@@ -64,18 +80,21 @@ int main(int argc, char** argv) {
     }
     if (noise_size <= 0) noise_size = size;
 
-    // 1. One sigmoid fit per distinct colour.
-    const int fits = 2000;
+    // 1. One sigmoid fit per distinct colour (the first also builds the start table).
     auto t0 = Clock::now();
-    double sink = 0;
+    double sink = fitSigmoidToRgb(0.2, 0.5, 0.7).coefficients.c2;
+    std::printf("first fit (with the start table):  %.3f s\n", seconds(t0));
+    const int fits = 20000;
+    t0 = Clock::now();
     for (int i = 0; i < fits; ++i)
         sink += fitSigmoidToRgb(uniform(), uniform(), uniform()).coefficients.c2;
     const double fit_us = seconds(t0) / fits * 1e6;
     std::printf("sigmoid fit (random rgb):          %.1f us per colour\n", fit_us);
 
     // 2. Loading textures.
-    for (bool noise : {false, true}) {
-        const std::string path = writeTexture(noise ? noise_size : size, noise);
+    for (Kind kind : {Kind::Bands, Kind::Photo, Kind::Noise}) {
+        const bool noise = kind == Kind::Noise;
+        const std::string path = writeTexture(noise ? noise_size : size, kind);
         SpectrumTextureRef tex;
         for (TextureFilter filter : {TextureFilter::Bilinear, TextureFilter::Trilinear}) {
             t0 = Clock::now();
@@ -85,7 +104,7 @@ int main(int argc, char** argv) {
             std::printf(
                 "load %dx%d %-6s texture, %-9s: %.3f s, %d levels, %zu texels, %zu distinct "
                 "colours fitted\n",
-                st.width, st.height, noise ? "noise" : "bands",
+                st.width, st.height, nameOf(kind),
                 filter == TextureFilter::Bilinear ? "bilinear" : "trilinear", load_s, st.levels,
                 st.texels, st.distinct_colours);
         }

@@ -186,7 +186,7 @@ SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& p
         pyramid.push_back(std::move(finest));
     else
         pyramid = buildBoxPyramid(std::move(finest));
-    // One fit per distinct colour over all levels (spread over the cores: a fit costs ~15 us,
+    // One fit per distinct colour over all levels (spread over the cores: a fit costs ~2 us,
     // bench/bench_textures), then each texel takes its colour's fit.
     size_t n_texels = 0;
     for (const RgbLevel& l : pyramid) n_texels += static_cast<size_t>(l.width) * l.height;

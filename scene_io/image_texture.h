@@ -6,7 +6,7 @@
 // Each texel's RGB (sRGB-decoded or as stored, Rec.709 primaries, times an optional RGB factor
 // such as glTF's baseColorFactor or MTL's Kd) becomes the smooth reflectance spectrum `{"rgb"}`
 // gives (spectral/rgb_to_spectrum.h, the Jakob-Hanika sigmoid), fitted once per distinct colour
-// at load time and stored as three coefficients per texel.
+// at load time (~2 us a fit, spread over the cores) and stored as three coefficients per texel.
 //
 // MIP map: the linear RGB image (after decoding and the factor) is box-filtered into a pyramid
 // by picture_io/image_pyramid.h (OpenImageIO's ImageBufAlgo::resize): level k + 1 is half of

@@ -23,3 +23,6 @@ add_custom_command(
 file(GLOB sources CONFIGURE_DEPENDS *.cpp)
 add_library(candela_spectral STATIC ${sources} "${embedded}" "${embedded_colorchecker}")
 target_include_directories(candela_spectral PUBLIC ${CMAKE_SOURCE_DIR})
+# The sigmoid fit's inner loop (rgb_to_spectrum.cpp, evaluate()) takes a square root per sample;
+# without errno (never read here) GCC does them two at a time (sqrtpd) instead of one by one.
+set_source_files_properties(rgb_to_spectrum.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "spectral/constants.h"
@@ -16,13 +17,6 @@
 
 namespace candela {
 namespace {
-
-// S'(x) = 1 / (2 (1 + x^2)^(3/2)).
-double sigmoidDerivative(double x) {
-    if (std::fabs(x) > 1e100) return 0.0;
-    const double q = 1.0 + x * x;
-    return 0.5 / (q * std::sqrt(q));
-}
 
 // S^-1(y) for y in (0, 1): with u = 2y - 1, x = u / sqrt(1 - u^2).
 double inverseSigmoid(double y) {
@@ -36,10 +30,17 @@ double inverseSigmoid(double y) {
 //   RGB = sum_i W_i R(l_i),  W_i = xyz_to_rgb * (x,y,z-bar)(l_i) D65(l_i) h_i / sum_j y-bar D65 h_j
 // with h_i the trapezoid weights of integrate() at the step reflectiveXYZ picks for an analytic
 // reflectance times the D65 table (colorimetricStep_nm: 5 nm for the 5 nm tables).
+// Stored by columns for evaluate(): weight[k][i] = W_i,k, and W times t^2 and t for the Jacobian,
+// padded with zero weights to kPairs pairs of samples.
+constexpr int kMaxSamples = 128;
+constexpr int kPairs = kMaxSamples / 2;
 struct D65RgbWeights {
-    std::vector<double> t;  // normalised wavelengths of the samples
-    std::vector<Vec3d> w;   // RGB weight of each sample
-    Vec3d white;            // sum of w: the RGB of the flat reflectance 1
+    int samples = 0;                         // 95 for the 5 nm tables
+    alignas(16) double t[kMaxSamples] = {};  // normalised wavelengths of the samples
+    alignas(16) double weight[3][kMaxSamples] = {};
+    alignas(16) double weight_t2[3][kMaxSamples] = {};
+    alignas(16) double weight_t[3][kMaxSamples] = {};
+    Vec3d white;  // sum of W: the RGB of the flat reflectance 1
 };
 
 const D65RgbWeights& d65RgbWeights() {
@@ -50,8 +51,10 @@ const D65RgbWeights& d65RgbWeights() {
         // The same subdivision as integrate(): n equal intervals, half weight at both ends.
         const double lo = kVisibleMin_nm, hi = kVisibleMax_nm;
         const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / step - 1e-9)));
+        if (n + 1 > kMaxSamples) throw std::logic_error("d65RgbWeights: too many samples");
         const double h = (hi - lo) / n;
         D65RgbWeights out;
+        out.samples = n + 1;
         std::vector<Vec3d> xyz;
         double y_white = 0;
         for (int i = 0; i <= n; ++i) {
@@ -60,39 +63,70 @@ const D65RgbWeights& d65RgbWeights() {
             const double s = d65(l) * hi_w;
             xyz.push_back(Vec3d{{obs.x(l) * s, obs.y(l) * s, obs.z(l) * s}});
             y_white += obs.y(l) * s;
-            out.t.push_back(sigmoidNormalisedWavelength(l));
+            out.t[i] = sigmoidNormalisedWavelength(l);
         }
         const Mat3& to_rgb = rec709().xyz_to_rgb;
-        for (const Vec3d& v : xyz) {
+        for (int i = 0; i <= n; ++i) {
+            const Vec3d& v = xyz[i];
             const Vec3d rgb = to_rgb * Vec3d{{v[0] / y_white, v[1] / y_white, v[2] / y_white}};
-            out.w.push_back(rgb);
-            for (int k = 0; k < 3; ++k) out.white[k] += rgb[k];
+            for (int k = 0; k < 3; ++k) {
+                out.weight[k][i] = rgb[k];
+                out.weight_t2[k][i] = rgb[k] * out.t[i] * out.t[i];
+                out.weight_t[k][i] = rgb[k] * out.t[i];
+                out.white[k] += rgb[k];
+            }
         }
         return out;
     }();
     return weights;
 }
 
-// RGB of the sigmoid spectrum and, if wanted, its Jacobian d RGB_k / d c_j.
+// Two doubles in one SSE2 register (GCC/Clang vector extension): evaluate() runs on pairs of
+// samples, half the instructions of a scalar loop (its square roots become sqrtpd with
+// -fno-math-errno, set for this file in CMakeLists.txt).
+typedef double Pair __attribute__((vector_size(16)));
+Pair loadPair(const double* p) {
+    Pair v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return v;
+}
+double sumOf(Pair v) { return v[0] + v[1]; }
+
+// RGB of the sigmoid spectrum and, if wanted, its Jacobian d RGB_k / d c_j. S and S' come from one
+// square root: with q = 1 + x^2, S = 1/2 + x / (2 sqrt q) and S' = 1 / (2 q sqrt q). For x < 0
+// the sum 1/2 + x / (2 sqrt q) loses S's relative precision (not its absolute, ~1e-16), which is
+// all an RGB sum needs; sigmoid() keeps the relative one. x is held to +-1e100 (S is 0 or 1 there
+// to double precision) so that x^2 stays finite. The fit spends nearly all its time here.
 Vec3d evaluate(const SigmoidCoefficients& c, Mat3* jacobian) {
     const D65RgbWeights& d = d65RgbWeights();
-    Vec3d rgb;
-    Mat3 jac = Mat3::diagonal(0, 0, 0);
-    for (size_t i = 0; i < d.t.size(); ++i) {
-        const double t = d.t[i];
-        const double x = sigmoidQuadratic(c, t);
-        const double s = sigmoid(x);
-        const Vec3d& w = d.w[i];
-        for (int k = 0; k < 3; ++k) rgb[k] += w[k] * s;
+    const int pairs = (d.samples + 1) / 2;  // the padding's weights are 0
+    const Pair limit = {1e100, 1e100};
+    Pair rgb[3] = {};
+    Pair jac[3][3] = {};
+    for (int p = 0; p < pairs; ++p) {
+        // c0 = c1 = 0 with an infinite c2 (the flat 0 and 1) gives x = c2: 0 * t is 0, not NaN.
+        const Pair t = loadPair(d.t + 2 * p);
+        Pair x = (c.c0 * t + c.c1) * t + c.c2;
+        x = x > limit ? limit : x;  // NaN passes through (and is rejected by the caller)
+        x = x < -limit ? -limit : x;
+        const Pair q = 1.0 + x * x;
+        const Pair inv_sqrt_q = 1.0 / Pair{std::sqrt(q[0]), std::sqrt(q[1])};
+        const Pair s = 0.5 + 0.5 * x * inv_sqrt_q;
+        for (int k = 0; k < 3; ++k) rgb[k] += loadPair(d.weight[k] + 2 * p) * s;
         if (jacobian) {
-            const double ds = sigmoidDerivative(x);
-            const double basis[3] = {t * t, t, 1.0};
-            for (int k = 0; k < 3; ++k)
-                for (int j = 0; j < 3; ++j) jac.m[k][j] += w[k] * ds * basis[j];
+            // d RGB_k / d (c0, c1, c2) = sum_i W_i,k S'(x_i) (t_i^2, t_i, 1).
+            const Pair ds = 0.5 * inv_sqrt_q * inv_sqrt_q * inv_sqrt_q;
+            for (int k = 0; k < 3; ++k) {
+                jac[k][0] += loadPair(d.weight_t2[k] + 2 * p) * ds;
+                jac[k][1] += loadPair(d.weight_t[k] + 2 * p) * ds;
+                jac[k][2] += loadPair(d.weight[k] + 2 * p) * ds;
+            }
         }
     }
-    if (jacobian) *jacobian = jac;
-    return rgb;
+    if (jacobian)
+        for (int k = 0; k < 3; ++k)
+            for (int j = 0; j < 3; ++j) jacobian->m[k][j] = sumOf(jac[k][j]);
+    return Vec3d{{sumOf(rgb[0]), sumOf(rgb[1]), sumOf(rgb[2])}};
 }
 
 double maxAbs(const Vec3d& v) {
@@ -175,6 +209,117 @@ constexpr double kFinalTolerance = 1e-10;
 constexpr double kStageTolerance = 1e-6;
 constexpr int kStageIterations = 40;
 constexpr int kFinalIterations = 200;
+constexpr int kWarmIterations = 12;  // from the start table; beyond, the continuation fit
+
+// rgb * w, what the fit matches (the header's white balance).
+Vec3d balancedTarget(double r, double g, double b) {
+    const Vec3d white = flatWhiteRgbUnderD65();
+    return Vec3d{{r * white[0], g * white[1], b * white[2]}};
+}
+
+// The fit from scratch, for a validated non-grey rgb: start from the grey of the same luminance
+// (strictly inside (0, 1): a non-grey RGB in [0, 1]^3 has 0 < Y < 1) and follow the straight
+// line to the target, which stays in the cube, in steps that double while they converge and halve
+// when they do not. ~5 us a colour, three times the fit from the start table.
+RgbFit continuationFit(double r, double g, double b) {
+    RgbFit fit;
+    const Vec3d white = flatWhiteRgbUnderD65();
+    const Vec3d target = balancedTarget(r, g, b);
+    const Mat3& m = rec709().rgb_to_xyz;
+    const double grey = m.m[1][0] * r + m.m[1][1] * g + m.m[1][2] * b;
+    const Vec3d start{{grey * white[0], grey * white[1], grey * white[2]}};
+    SigmoidCoefficients c{0.0, 0.0, inverseSigmoid(grey)};
+    auto along = [&](double s) {
+        Vec3d p;
+        for (int k = 0; k < 3; ++k) p[k] = start[k] + s * (target[k] - start[k]);
+        return p;
+    };
+    double s = 0.0, step = 1.0;
+    while (s < 1.0 && step > 1e-6) {
+        const double next = std::min(1.0, s + step);
+        const Stage stage = levenbergMarquardt(c, along(next), kStageTolerance, kStageIterations);
+        fit.iterations += stage.iterations;
+        if (stage.max_residual <= kStageTolerance) {
+            c = stage.c, s = next;
+            step *= 2.0;
+        } else {
+            step *= 0.5;
+        }
+    }
+    const Stage final_stage = levenbergMarquardt(c, target, kFinalTolerance, kFinalIterations);
+    fit.iterations += final_stage.iterations;
+    fit.coefficients = final_stage.c;
+    fit.max_residual = final_stage.max_residual;
+    fit.converged = final_stage.max_residual <= kFinalTolerance;
+    return fit;
+}
+
+// Starting points: continuation fits at the nodes of a lattice over the cube, made once per
+// process (kNodes^3 fits, ~0.03 s). A colour starts from the trilinear blend of its cell's eight
+// nodes' coefficients, as pbrt-v4's RGBToSpectrumTable interpolates its tabulated fits; here the
+// blend is only the start, and Levenberg-Marquardt from it lands on the colour's own root in a few
+// steps (~2 us), so every colour is still fitted to kFinalTolerance. The coefficients grow fast
+// towards the cube's faces, so the lattice is denser there: node i sits at u_i = smoothstep(i /
+// (kNodes - 1)). The grey corners 0 and 1 have c2 = -+inf; their nodes hold -+kCornerC2 instead
+// (S(40) = 1 - 1.6e-4), a start like any other.
+class StartTable {
+  public:
+    static constexpr int kNodes = 17;
+    static constexpr double kCornerC2 = 40.0;
+
+    StartTable() {
+        for (int i = 0; i < kNodes; ++i) {
+            const double x = static_cast<double>(i) / (kNodes - 1);
+            u_[i] = x * x * (3.0 - 2.0 * x);
+        }
+        nodes_.resize(kNodes * kNodes * kNodes);
+        for (int i = 0; i < kNodes; ++i)
+            for (int j = 0; j < kNodes; ++j)
+                for (int k = 0; k < kNodes; ++k) {
+                    SigmoidCoefficients& c = nodes_[(i * kNodes + j) * kNodes + k];
+                    if (i == j && j == k) {
+                        c = {0.0, 0.0, std::clamp(inverseSigmoid(u_[i]), -kCornerC2, kCornerC2)};
+                    } else {
+                        c = continuationFit(u_[i], u_[j], u_[k]).coefficients;
+                    }
+                }
+    }
+
+    SigmoidCoefficients start(double r, double g, double b) const {
+        int cell[3];
+        double f[3];
+        const double v[3] = {r, g, b};
+        for (int a = 0; a < 3; ++a) {
+            // The cell [u_n, u_n+1] holding v (u_ is increasing; binary search of 17 values).
+            const int n = static_cast<int>(std::upper_bound(u_, u_ + kNodes, v[a]) - u_) - 1;
+            cell[a] = std::clamp(n, 0, kNodes - 2);
+            f[a] = (v[a] - u_[cell[a]]) / (u_[cell[a] + 1] - u_[cell[a]]);
+        }
+        SigmoidCoefficients c{0, 0, 0};
+        for (int corner = 0; corner < 8; ++corner) {
+            double w = 1;
+            int idx[3];
+            for (int a = 0; a < 3; ++a) {
+                const int bit = (corner >> a) & 1;
+                idx[a] = cell[a] + bit;
+                w *= bit ? f[a] : 1.0 - f[a];
+            }
+            if (w == 0) continue;
+            const SigmoidCoefficients& n = nodes_[(idx[0] * kNodes + idx[1]) * kNodes + idx[2]];
+            c.c0 += w * n.c0, c.c1 += w * n.c1, c.c2 += w * n.c2;
+        }
+        return c;
+    }
+
+  private:
+    double u_[kNodes];
+    std::vector<SigmoidCoefficients> nodes_;
+};
+
+const StartTable& startTable() {
+    static const StartTable table;
+    return table;
+}
 
 }  // namespace
 
@@ -236,36 +381,18 @@ RgbFit fitSigmoidToRgb(double r, double g, double b, const std::string& what) {
         fit.coefficients = {0.0, 0.0, inverseSigmoid(r)};
         return fit;
     }
-    const Vec3d white = flatWhiteRgbUnderD65();
-    const Vec3d target{{r * white[0], g * white[1], b * white[2]}};
-    // Start from the grey of the same luminance (strictly inside (0, 1): a non-grey RGB in
-    // [0, 1]^3 has 0 < Y < 1) and follow the straight line to the target, which stays in the cube.
-    const Mat3& m = rec709().rgb_to_xyz;
-    const double grey = m.m[1][0] * r + m.m[1][1] * g + m.m[1][2] * b;
-    const Vec3d start{{grey * white[0], grey * white[1], grey * white[2]}};
-    SigmoidCoefficients c{0.0, 0.0, inverseSigmoid(grey)};
-    auto along = [&](double s) {
-        Vec3d p;
-        for (int k = 0; k < 3; ++k) p[k] = start[k] + s * (target[k] - start[k]);
-        return p;
-    };
-    double s = 0.0, step = 1.0;
-    while (s < 1.0 && step > 1e-6) {
-        const double next = std::min(1.0, s + step);
-        const Stage stage = levenbergMarquardt(c, along(next), kStageTolerance, kStageIterations);
-        fit.iterations += stage.iterations;
-        if (stage.max_residual <= kStageTolerance) {
-            c = stage.c, s = next;
-            step *= 2.0;
-        } else {
-            step *= 0.5;
-        }
+    const Vec3d target = balancedTarget(r, g, b);
+    const Stage warm = levenbergMarquardt(startTable().start(r, g, b), target, kFinalTolerance,
+                                          kWarmIterations);
+    if (warm.max_residual <= kFinalTolerance) {
+        fit.coefficients = warm.c;
+        fit.max_residual = warm.max_residual;
+        fit.iterations = warm.iterations;
+        return fit;
     }
-    const Stage final_stage = levenbergMarquardt(c, target, kFinalTolerance, kFinalIterations);
-    fit.iterations += final_stage.iterations;
-    fit.coefficients = final_stage.c;
-    fit.max_residual = final_stage.max_residual;
-    fit.converged = final_stage.max_residual <= kFinalTolerance;
+    // Rare (a start far from the root, near the cube's saturated edges): the continuation fit.
+    fit = continuationFit(r, g, b);
+    fit.iterations += warm.iterations;
     return fit;
 }
 

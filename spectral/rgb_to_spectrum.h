@@ -9,11 +9,15 @@
 // lambda in nm; paperCoefficients() converts). S maps the real line onto (0, 1), so R lies in
 // [0, 1] at every wavelength for any coefficients: the bound holds by construction.
 //
-// The coefficients are fitted per RGB at run time (Levenberg-Marquardt, continued from the grey
-// of equal luminance along the straight line to the target) so that the spectrum's colour,
+// The coefficients are fitted per RGB at run time by Levenberg-Marquardt, so that the spectrum's
+// colour,
 //   RGB = xyz_to_rgb(Rec.709) * reflectiveXYZ(R, D65) / 100,
 // equals the requested RGB. The fit integrates by the same rule reflectiveXYZ uses (CIE 1931 2 deg
-// observer, 5 nm summation over 360-830 nm), precomputed once as RGB weights.
+// observer, 5 nm summation over 360-830 nm), precomputed once as RGB weights. It starts from the
+// trilinear blend of fits tabulated once per process on a 17^3 lattice over the cube (as pbrt-v4
+// interpolates its RGBToSpectrumTable, but here only as the start) and converges in 2-4 steps,
+// ~2 us a colour; where that start fails (some colours with two channels at 0 or 1) it falls
+// back to continuation from the grey of equal luminance along the straight line to the target.
 //
 // White balance: the tabulated D65 (xy 0.31272, 0.32903 at 5 nm) is not exactly the rounded D65
 // of BT.709 (0.3127, 0.3290) that defines the Rec.709 matrix, so the flat reflectance 1 comes out

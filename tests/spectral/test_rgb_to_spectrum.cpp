@@ -110,6 +110,29 @@ TEST_CASE("the whole cube [0, 1]^3 is reached, faces and corners included", "[an
             }
 }
 
+TEST_CASE("random colours are fitted from the start table in a few steps", "[analytic]") {
+    // The fit starts from the trilinear blend of the tabulated fits (rgb_to_spectrum.cpp) and
+    // needs 2-4 Levenberg-Marquardt steps; more than 12 means the start was useless and the
+    // continuation fit from grey ran instead (it takes 15 or more). 3 000 colours uniform in the
+    // cube (a fixed linear congruential sequence), each to the final tolerance.
+    uint64_t state = 12345;
+    auto next = [&] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    int steps = 0, most = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const double r = next(), g = next(), b = next();
+        const RgbFit fit = fitSigmoidToRgb(r, g, b);
+        INFO("rgb " << r << " " << g << " " << b);
+        REQUIRE(fit.converged);
+        CHECK(fit.max_residual <= 1e-10);
+        steps += fit.iterations, most = std::max(most, fit.iterations);
+    }
+    CHECK(most <= 12);
+    CHECK(steps / 3000.0 < 4.0);
+}
+
 TEST_CASE("fitted spectra lie in [0, 1] at every wavelength - maxValue/minValue are exact",
           "[analytic]") {
     const double values[] = {0.0, 0.02, 0.3, 0.7, 0.98, 1.0};
