@@ -4,7 +4,7 @@
 // ("bilinear", as before MIP maps) and with the MIP pyramid ("trilinear"), and the per-lookup
 // cost of the filtered spectral lookups against a constant albedo. Never asserted anywhere.
 //
-//   build/bench/bench_textures [--size N] [--noise-size N]
+//   build/bench/bench_textures [--size N] [--noise-size N] [--keep]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -55,7 +55,8 @@ std::string writeTexture(int size, Kind kind) {
                 } else if (kind == Kind::Noise) {
                     v = uniform();
                 } else {
-                    const double u = static_cast<double>(x) / size, w = static_cast<double>(y) / size;
+                    const double u = static_cast<double>(x) / size,
+                                 w = static_cast<double>(y) / size;
                     v = 0.45 + 0.2 * std::sin(6.1 * u + 2.0 * k) * std::cos(4.3 * w - k) +
                         0.15 * std::sin(17.0 * (u + w) + 1.3 * k) +
                         (uniform() + uniform() + uniform() - 1.5) * 4.0 / 255;
@@ -74,7 +75,10 @@ std::string writeTexture(int size, Kind kind) {
 
 int main(int argc, char** argv) {
     int size = 512, noise_size = 0;  // noise_size 0: the same as size
-    for (int i = 1; i + 1 < argc; ++i) {
+    bool keep = false;               // --keep: leave the texture files in the temp folder
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--keep") keep = true;
+        if (i + 1 >= argc) break;
         if (std::string(argv[i]) == "--size") size = std::atoi(argv[++i]);
         if (std::string(argv[i]) == "--noise-size") noise_size = std::atoi(argv[++i]);
     }
@@ -108,7 +112,10 @@ int main(int argc, char** argv) {
                 filter == TextureFilter::Bilinear ? "bilinear" : "trilinear", load_s, st.levels,
                 st.texels, st.distinct_colours);
         }
-        std::filesystem::remove(path);
+        if (keep)
+            std::printf("  kept %s\n", path.c_str());
+        else
+            std::filesystem::remove(path);
 
         // 3. Lookups at random (u, v), 4 wavelengths each.
         const WavelengthSampler wls(360, 830, 4);

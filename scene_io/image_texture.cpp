@@ -9,7 +9,6 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
-#include <unordered_map>
 #include <vector>
 
 #include "picture_io/image_file.h"
@@ -31,9 +30,7 @@ struct Coefficients {
 struct Level {
     int w = 0, h = 0;
     std::vector<Coefficients> texels;
-    const Coefficients& texel(int x, int y) const {
-        return texels[static_cast<size_t>(y) * w + x];
-    }
+    const Coefficients& texel(int x, int y) const { return texels[static_cast<size_t>(y) * w + x]; }
 };
 
 // A texel and its filter weight.
@@ -75,8 +72,8 @@ class ImageTexture final : public SpectrumTexture {
         const int n_taps = gather(at, taps);
         double r = 0;
         for (int k = 0; k < n_taps; ++k)
-            r += taps[k].weight * sigmoidReflectance({taps[k].c->c0, taps[k].c->c1, taps[k].c->c2},
-                                                     lambda_nm);
+            r += taps[k].weight *
+                 sigmoidReflectance({taps[k].c->c0, taps[k].c->c1, taps[k].c->c2}, lambda_nm);
         return r;
     }
 
@@ -132,15 +129,63 @@ class ImageTexture final : public SpectrumTexture {
 
 struct RgbKey {
     float r, g, b;
-    bool operator==(const RgbKey& o) const { return r == o.r && g == o.g && b == o.b; }
 };
-struct RgbKeyHash {
-    size_t operator()(const RgbKey& k) const {
+
+// The distinct colours of a texture, each numbered once: open addressing with linear probing at a
+// load of at most 1/2, each slot holding its colour and number, so a lookup touches one cache
+// line (std::unordered_map chases a node per lookup: a third of a photograph's load time went
+// there). Colours compare by their bits (-0 is made +0 first).
+class DistinctColours {
+  public:
+    DistinctColours() : slots_(1u << 16), mask_(slots_.size() - 1) {}
+
+    uint32_t numberOf(RgbKey key) {
+        key.r += 0.0f, key.g += 0.0f, key.b += 0.0f;  // -0 -> +0
+        for (size_t i = hash(key) & mask_;; i = (i + 1) & mask_) {
+            Slot& slot = slots_[i];
+            if (slot.number == kEmpty) {
+                slot = {key, static_cast<uint32_t>(colours.size())};
+                colours.push_back(key);
+                if (2 * colours.size() > slots_.size()) grow();
+                return static_cast<uint32_t>(colours.size() - 1);
+            }
+            if (std::memcmp(&slot.key, &key, sizeof key) == 0) return slot.number;
+        }
+    }
+
+    std::vector<RgbKey> colours;  // in order of first appearance
+
+  private:
+    static constexpr uint32_t kEmpty = 0xFFFFFFFFu;
+    struct Slot {
+        RgbKey key{};
+        uint32_t number = kEmpty;
+    };
+    // The three floats' bits through the splitmix64 finaliser: neighbouring colours (a
+    // photograph's texels differ in a few low mantissa bits) spread over all slots.
+    static uint64_t mix(uint64_t z) {
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    static uint64_t hash(const RgbKey& k) {
         uint32_t a, b, c;
         std::memcpy(&a, &k.r, 4), std::memcpy(&b, &k.g, 4), std::memcpy(&c, &k.b, 4);
-        return (static_cast<size_t>(a) * 0x9E3779B1u) ^ (static_cast<size_t>(b) * 0x85EBCA77u) ^
-               (static_cast<size_t>(c) * 0xC2B2AE3Du);
+        return mix(mix((static_cast<uint64_t>(a) << 32) | b) ^ c);
     }
+    void grow() {
+        std::vector<Slot> old(slots_.size() * 2);
+        old.swap(slots_);
+        mask_ = slots_.size() - 1;
+        for (const Slot& slot : old) {
+            if (slot.number == kEmpty) continue;
+            size_t i = hash(slot.key) & mask_;
+            while (slots_[i].number != kEmpty) i = (i + 1) & mask_;
+            slots_[i] = slot;
+        }
+    }
+    std::vector<Slot> slots_;
+    size_t mask_;
 };
 
 SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& path,
@@ -191,19 +236,17 @@ SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& p
     size_t n_texels = 0;
     for (const RgbLevel& l : pyramid) n_texels += static_cast<size_t>(l.width) * l.height;
     std::vector<uint32_t> colour_of(n_texels);
-    std::vector<RgbKey> colours;
-    std::unordered_map<RgbKey, uint32_t, RgbKeyHash> index;
+    DistinctColours distinct;
     size_t texel = 0;
     for (const RgbLevel& l : pyramid) {
         for (size_t i = 0; i < static_cast<size_t>(l.width) * l.height; ++i) {
             const float* px = &l.rgb[3 * i];
-            const RgbKey key{std::clamp(px[0], 0.0f, 1.0f), std::clamp(px[1], 0.0f, 1.0f),
-                             std::clamp(px[2], 0.0f, 1.0f)};
-            auto [it, added] = index.emplace(key, static_cast<uint32_t>(colours.size()));
-            if (added) colours.push_back(key);
-            colour_of[texel++] = it->second;
+            colour_of[texel++] =
+                distinct.numberOf({std::clamp(px[0], 0.0f, 1.0f), std::clamp(px[1], 0.0f, 1.0f),
+                                   std::clamp(px[2], 0.0f, 1.0f)});
         }
     }
+    const std::vector<RgbKey>& colours = distinct.colours;
     std::vector<Coefficients> fitted(colours.size());
     const unsigned workers =
         std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(),

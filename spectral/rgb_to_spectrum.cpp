@@ -382,8 +382,8 @@ RgbFit fitSigmoidToRgb(double r, double g, double b, const std::string& what) {
         return fit;
     }
     const Vec3d target = balancedTarget(r, g, b);
-    const Stage warm = levenbergMarquardt(startTable().start(r, g, b), target, kFinalTolerance,
-                                          kWarmIterations);
+    const Stage warm =
+        levenbergMarquardt(startTable().start(r, g, b), target, kFinalTolerance, kWarmIterations);
     if (warm.max_residual <= kFinalTolerance) {
         fit.coefficients = warm.c;
         fit.max_residual = warm.max_residual;

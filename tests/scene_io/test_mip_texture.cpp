@@ -44,7 +44,8 @@ std::string writeTexture(const std::string& name, int w, int h, Codes codes) {
     img.width = w, img.height = h;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            for (int k = 0; k < 3; ++k) img.rgb.push_back(static_cast<std::uint8_t>(codes(x, y, k)));
+            for (int k = 0; k < 3; ++k)
+                img.rgb.push_back(static_cast<std::uint8_t>(codes(x, y, k)));
     const fs::path dir = fs::temp_directory_path() / "candela-test-mip";
     fs::create_directories(dir);
     const std::string path = (dir / name).string();
@@ -137,8 +138,7 @@ TEST_CASE("MIP: the level of a head-on quad is log2 of the texels per pixel", "[
     for (double level : {0.25, 0.5, 0.75}) {
         const double d = std::pow(2.0, level);
         INFO("D = " << d << " m, level " << level);
-        CHECK(centrePixel(*s.scene, u, v, d) ==
-              Approx(rho200 - (rho200 - m) * level).margin(1e-4));
+        CHECK(centrePixel(*s.scene, u, v, d) == Approx(rho200 - (rho200 - m) * level).margin(1e-4));
     }
     // Beyond 2 m (level 1, less the 1.2e-4 above), up to beyond the whole texture (D = 64 spans
     // it in one pixel), it reads m.
@@ -153,12 +153,11 @@ TEST_CASE("MIP: near views read level 0 bilinearly, as the bilinear filter does"
     // the bilinear mix of it, its right and lower neighbours (code 50) and the diagonal one
     // (200): rho_200 ((1 - wx)(1 - wy) + wx wy) + rho_50 (wx (1 - wy) + (1 - wx) wy).
     const LoadedScene tri = quadUnderDome(R"({"texture": "checker64.png", "encoding": "sRGB"})");
-    const LoadedScene bil = quadUnderDome(
-        R"({"texture": "checker64.png", "encoding": "sRGB", "filter": "bilinear"})");
+    const LoadedScene bil =
+        quadUnderDome(R"({"texture": "checker64.png", "encoding": "sRGB", "filter": "bilinear"})");
     const double wx = 0.25, wy = 0.1;
-    const double expected =
-        srgbToLinear(200) * ((1 - wx) * (1 - wy) + wx * wy) +
-        srgbToLinear(50) * (wx * (1 - wy) + (1 - wx) * wy);
+    const double expected = srgbToLinear(200) * ((1 - wx) * (1 - wy) + wx * wy) +
+                            srgbToLinear(50) * (wx * (1 - wy) + (1 - wx) * wy);
     const double u = (32.5 + wx) / 64, v = 1 - (31.5 + wy) / 64;
     for (double d : {0.05, 0.5, 0.99}) {
         INFO("D = " << d << " m");
@@ -203,8 +202,8 @@ TEST_CASE("MIP: a 1-texel checkerboard seen from far renders its mean, nearly wi
         double s = 0, s2 = 0;
         for (double x : p) s += x, s2 += x * x;
         *mean = s / p.size();
-        *spread = std::sqrt(std::max(0.0, s2 / p.size() - *mean * *mean) * p.size() /
-                            (p.size() - 1));
+        *spread =
+            std::sqrt(std::max(0.0, s2 / p.size() - *mean * *mean) * p.size() / (p.size() - 1));
     };
     double mip_mean, mip_spread, bil_mean, bil_spread;
     stats(render("trilinear"), &mip_mean, &mip_spread);
@@ -225,4 +224,44 @@ TEST_CASE("MIP: an unknown texture filter names the key", "[io]") {
         CHECK_THAT(e.what(), Catch::Contains("filter"));
         CHECK_THAT(e.what(), Catch::Contains("ewa2"));
     }
+}
+
+TEST_CASE("every distinct colour of a texture is fitted once and read back at its texel",
+          "[analytic][io]") {
+    // 256 x 256 texels, codes (x, y, 77): 65 536 distinct colours, enough to make the table of
+    // distinct colours (scene_io/image_texture.cpp) grow twice past its first 65 536 slots, and
+    // every one must come back as its own colour. Level 0 only (bilinear): the count is exact.
+    const std::string path = writeTexture("gradient256.png", 256, 256, [](int x, int y, int k) {
+        return k == 0 ? x : k == 1 ? y : 77;
+    });
+    const SpectrumTextureRef tex =
+        loadImageTexture(path, TextureEncoding::Srgb, {1, 1, 1}, TextureFilter::Bilinear);
+    CHECK(lastImageTextureStats().texels == 65536);
+    CHECK(lastImageTextureStats().distinct_colours == 65536);
+    // At a texel centre the bilinear weights are (1, 0, 0, 0): the texel's own uplift, that of
+    // the IEC 61966-2-1 decoded codes, here compared at 450, 550 and 650 nm.
+    for (int x : {0, 1, 100, 254, 255})
+        for (int y : {0, 37, 128, 255}) {
+            ShadingPoint at;
+            at.u = (x + 0.5) / 256, at.v = 1 - (y + 0.5) / 256;
+            const Spectrum expected =
+                rgbToReflectance(srgbToLinear(x), srgbToLinear(y), srgbToLinear(77));
+            for (double nm : {450.0, 550.0, 650.0}) {
+                INFO("texel (" << x << ", " << y << ") at " << nm << " nm");
+                CHECK(tex->evaluate(at, nm) == Approx(expected(nm)).margin(2e-5));
+            }
+        }
+    // The same image with its pyramid: 9 levels, 87 381 texels; the coarser levels' means are new
+    // colours except where a level repeats one (the 1 x 1 mean is not among the codes).
+    const SpectrumTextureRef mip = loadImageTexture(path, TextureEncoding::Srgb);
+    CHECK(lastImageTextureStats().levels == 9);
+    CHECK(lastImageTextureStats().texels == 87381);
+    CHECK(lastImageTextureStats().distinct_colours > 65536);
+    CHECK(lastImageTextureStats().distinct_colours <= 87381);
+    // And repeats are fitted once: 4 colours in 64 x 64 texels (2 x 2 blocks of 32 x 32).
+    const std::string four = writeTexture("four.png", 64, 64, [](int x, int y, int k) {
+        return 40 * (k + 1) + 60 * (x / 32) + 30 * (y / 32);
+    });
+    loadImageTexture(four, TextureEncoding::Srgb, {1, 1, 1}, TextureFilter::Bilinear);
+    CHECK(lastImageTextureStats().distinct_colours == 4);
 }
