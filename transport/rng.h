@@ -8,7 +8,7 @@
 
 namespace candela {
 
-inline uint64_t splitMix64(uint64_t x) {
+constexpr uint64_t splitMix64(uint64_t x) {
     x += 0x9E3779B97F4A7C15ull;
     x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
     x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;

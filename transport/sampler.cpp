@@ -8,16 +8,6 @@ namespace candela {
 
 namespace sobol {
 
-uint32_t reverseBits(uint32_t v) {
-    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
-    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
-    v = ((v >> 4) & 0x0F0F0F0Fu) | ((v & 0x0F0F0F0Fu) << 4);
-    v = ((v >> 8) & 0x00FF00FFu) | ((v & 0x00FF00FFu) << 8);
-    return (v >> 16) | (v << 16);
-}
-
-uint32_t dimension0(uint32_t i) { return reverseBits(i); }
-
 namespace {
 
 // Joe and Kuo, "Constructing Sobol sequences with better two-dimensional projections", SIAM J.
@@ -48,7 +38,7 @@ constexpr JoeKuo kJoeKuo[31] = {
 struct SobolMatrices {
     uint32_t v[32][32];
 };
-SobolMatrices makeMatrices() {
+constexpr SobolMatrices makeMatrices() {
     SobolMatrices m{};
     for (int k = 0; k < 32; ++k) m.v[0][k] = 1u << (31 - k);
     for (int d = 1; d < 32; ++d) {
@@ -64,77 +54,39 @@ SobolMatrices makeMatrices() {
     }
     return m;
 }
-const SobolMatrices kMatrices = makeMatrices();
 
+constexpr uint32_t reverseBitsConstexpr(uint32_t v) {
+    uint32_t r = 0;
+    for (int k = 0; k < 32; ++k) r |= ((v >> k) & 1u) << (31 - k);
+    return r;
+}
 
+constexpr SobolByteTables makeReversedTables() {
+    const SobolMatrices m = makeMatrices();
+    SobolByteTables b{};
+    for (int d = 0; d < 32; ++d)
+        for (int byte = 0; byte < 4; ++byte)
+            for (uint32_t x = 0; x < 256; ++x) {
+                uint32_t v = 0;
+                for (int k = 0; k < 8; ++k)
+                    if (x & (1u << k)) v ^= m.v[d][8 * byte + k];
+                b.t[d][byte][x] = reverseBitsConstexpr(v);
+            }
+    return b;
+}
+
+constexpr std::array<uint64_t, 256> makeSalts() {
+    std::array<uint64_t, 256> a{};
+    for (uint64_t k = 0; k < a.size(); ++k) a[k] = splitMix64(k);
+    return a;
+}
 }  // namespace
 
-// Byte tables of the generator matrices: entry [d][b][x] is the xor of the columns 8b .. 8b + 7
-// of dimension d selected by the bits of x, so a point is four lookups (the shuffled indices
-// use all 32 bits, and a bit loop cost more than the rest of the sampler).
-struct SobolByteTables {
-    uint32_t t[32][4][256];
-};
-const SobolByteTables& byteTables() {
-    static const SobolByteTables tables = [] {
-        SobolByteTables b{};
-        for (int d = 0; d < 32; ++d)
-            for (int byte = 0; byte < 4; ++byte)
-                for (uint32_t x = 0; x < 256; ++x) {
-                    uint32_t v = 0;
-                    for (int k = 0; k < 8; ++k)
-                        if (x & (1u << k)) v ^= kMatrices.v[d][8 * byte + k];
-                    b.t[d][byte][x] = v;
-                }
-        return b;
-    }();
-    return tables;
-}
-
-uint32_t dimension1(uint32_t i) { return dimension(1, i); }
-
-uint32_t dimension(int d, uint32_t i) {
-    const auto& t = byteTables().t[d];
-    return t[0][i & 255u] ^ t[1][(i >> 8) & 255u] ^ t[2][(i >> 16) & 255u] ^ t[3][i >> 24];
-}
-
-uint32_t owenScramble(uint32_t v, uint32_t seed) {
-    // On the reversed bits, a permutation in which each output bit depends only on the input bits
-    // at or below it (xor with even multiples, addition, odd multiplication carry upwards only):
-    // reversed back, bit b is flipped by a function of the more significant bits and the seed,
-    // which is a nested uniform scramble. Constants from Burley 2020.
-    uint32_t x = reverseBits(v);
-    x ^= x * 0x3d20adeau;
-    x += seed;
-    x *= (seed >> 16) | 1u;
-    x ^= x * 0x05526c56u;
-    x ^= x * 0x53a22864u;
-    return reverseBits(x);
-}
+// Computed by the compiler: no initialisation order to worry about, no guard on the hot path.
+constinit const SobolByteTables kReversedTables = makeReversedTables();
+constinit const std::array<uint64_t, 256> kDimensionSalts = makeSalts();
 
 }  // namespace sobol
-
-namespace {
-
-constexpr double k2toMinus32 = 0x1.0p-32;
-
-// Seeds of dimension d of a stream: 64 well-mixed bits per (stream, dimension, purpose).
-uint64_t dimensionSalt(uint64_t key) { return splitMix64(key); }
-// splitMix64 of (dimension << 2 | purpose) for the first 64 dimensions, computed once.
-const std::array<uint64_t, 256>& saltTable() {
-    static const std::array<uint64_t, 256> salts = [] {
-        std::array<uint64_t, 256> a{};
-        for (uint64_t k = 0; k < a.size(); ++k) a[k] = dimensionSalt(k);
-        return a;
-    }();
-    return salts;
-}
-uint64_t dimensionHash(uint64_t stream_hash, uint32_t dimension, uint32_t purpose) {
-    const uint64_t key = (static_cast<uint64_t>(dimension) << 2) | purpose;
-    return splitMix64(stream_hash ^ (key < 256 ? saltTable()[key] : dimensionSalt(key)));
-}
-
-}  // namespace
 
 Sampler::Sampler(SamplerKind kind, uint64_t seed, uint64_t stream, uint64_t index)
     : kind_(kind),
@@ -148,49 +100,32 @@ double Sampler::wavelengthU() {
     if (kind_ == SamplerKind::Independent) return rng_.uniform();
     // Cranley-Patterson rotation of the van der Corput sequence, in 53-bit precision.
     const double shift = static_cast<double>(splitMix64(stream_hash_) >> 11) * 0x1.0p-53;
-    double u = sobol::dimension0(index_) * k2toMinus32 + shift;
+    double u = sobol::dimension0(index_) * 0x1.0p-32 + shift;
     if (u >= 1.0) u -= 1.0;
     return u;
 }
 
-double Sampler::get1D() {
+double Sampler::get1DBeyond() {
     if (kind_ == SamplerKind::Independent) return rng_.uniform();
-    if (dimension_ < kSobolDimensions) {
-        const uint32_t d = dimension_++;
-        const uint64_t h = dimensionHash(stream_hash_, d, 1);
-        return sobol::owenScramble(sobol::dimension(d, shuffled_index_), static_cast<uint32_t>(h >> 32)) *
-               k2toMinus32;
-    }
-    const uint64_t h = dimensionHash(stream_hash_, dimension_++, 1);
+    const uint64_t h = sobol::dimensionHash(stream_hash_, dimension_++, 1);
     const uint32_t index = sobol::owenScramble(index_, static_cast<uint32_t>(h));
-    return sobol::owenScramble(sobol::dimension0(index), static_cast<uint32_t>(h >> 32)) *
-           k2toMinus32;
+    // dimension0 is the reversal of the index: reversed, the index itself.
+    return sobol::owenScrambleReversed(index, static_cast<uint32_t>(h >> 32)) * 0x1.0p-32;
 }
 
-Sample2D Sampler::get2D() {
+Sample2D Sampler::get2DBeyond() {
     if (kind_ == SamplerKind::Independent) {
         const double u = rng_.uniform();
         return {u, rng_.uniform()};
     }
-    if (dimension_ + 1 < kSobolDimensions) {
-        const uint32_t d = dimension_;
-        dimension_ += 2;
-        const uint64_t h = dimensionHash(stream_hash_, d, 1);
-        return {sobol::owenScramble(sobol::dimension(d, shuffled_index_),
-                                    static_cast<uint32_t>(h >> 32)) *
-                    k2toMinus32,
-                sobol::owenScramble(sobol::dimension(d + 1, shuffled_index_),
-                                    static_cast<uint32_t>(h)) *
-                    k2toMinus32};
-    }
     const uint32_t d = dimension_++;
-    const uint64_t h = dimensionHash(stream_hash_, d, 2);
-    const uint64_t h2 = dimensionHash(stream_hash_, d, 3);
+    const uint64_t h = sobol::dimensionHash(stream_hash_, d, 2);
+    const uint64_t h2 = sobol::dimensionHash(stream_hash_, d, 3);
     const uint32_t index = sobol::owenScramble(index_, static_cast<uint32_t>(h));
-    return {sobol::owenScramble(sobol::dimension0(index), static_cast<uint32_t>(h >> 32)) *
-                k2toMinus32,
-            sobol::owenScramble(sobol::dimension1(index), static_cast<uint32_t>(h2)) *
-                k2toMinus32};
+    return {sobol::owenScrambleReversed(index, static_cast<uint32_t>(h >> 32)) * 0x1.0p-32,
+            sobol::owenScrambleReversed(sobol::dimensionReversed(1, index),
+                                        static_cast<uint32_t>(h2)) *
+                0x1.0p-32};
 }
 
 double laneStepFor(int samples_per_stream, int lanes) {
