@@ -18,9 +18,11 @@ constexpr int kAlbedoStrata = 48;  // VNDF strata per axis for the rough specula
 
 CoatedDiffuseMaterial::CoatedDiffuseMaterial(SpectrumTextureRef albedo, SpectrumTextureRef ior,
                                              double roughness, std::optional<ThinFilm> film,
-                                             double min_nm, double max_nm)
+                                             double min_nm, double max_nm,
+                                             SpectrumTextureRef optical_depth)
     : albedo_(std::move(albedo)),
       ior_(std::move(ior)),
+      optical_depth_(std::move(optical_depth)),
       distribution_(roughness, roughness),
       film_(film),
       min_nm_(min_nm),
@@ -43,7 +45,8 @@ CoatedDiffuseMaterial::CoatedDiffuseMaterial(SpectrumTextureRef albedo, Spectrum
                 }
         }
     }
-    const bool varies = film_.has_value() || !ior_->isConstantInWavelength();
+    const bool varies = film_.has_value() || !ior_->isConstantInWavelength() ||
+                        (optical_depth_ && !optical_depth_->isConstantInWavelength());
     if (!varies) {
         tables_.push_back(tabulate(0.5 * (min_nm + max_nm)));
         return;
@@ -63,6 +66,16 @@ double CoatedDiffuseMaterial::coatingReflectance(double cos, double lambda_nm) c
     return fresnelDielectric(std::abs(cos), eta);
 }
 
+double CoatedDiffuseMaterial::coatingTransmittance(double mu, double lambda_nm) const {
+    if (!optical_depth_) return 1.0;
+    const double tau = optical_depth_->evaluate(ShadingPoint{}, lambda_nm);
+    if (tau == 0) return 1.0;
+    const double eta = ior_->evaluate(ShadingPoint{}, lambda_nm);
+    const double cos_t2 = 1.0 - (1.0 - mu * mu) / (eta * eta);
+    if (!(cos_t2 > 0)) return 0.0;  // no refracted ray (eta < 1 beyond the critical angle)
+    return std::exp(-tau / std::sqrt(cos_t2));
+}
+
 CoatedDiffuseMaterial::Table CoatedDiffuseMaterial::tabulate(double lambda_nm) const {
     Table t;
     const double eta = ior_->evaluate(ShadingPoint{}, lambda_nm);
@@ -79,23 +92,30 @@ CoatedDiffuseMaterial::Table CoatedDiffuseMaterial::tabulate(double lambda_nm) c
             sum += coatingReflectance(f.cos_om, lambda_nm) * f.g_over_g1;
         t.e.push_back(sum / (kAlbedoStrata * kAlbedoStrata));
     }
-    // K = 2 int (1 - E) mu dmu and Fbar from the smooth interface, by the trapezoid rule on a
-    // fine grid (E linear between the tabulated cosines).
+    // K, X and Fbar (header) from the smooth interface, by the midpoint rule on a fine grid (E
+    // linear between the tabulated cosines). With no absorption T = 1, X = 1 - Fbar and A = 1.
     const int m = 2048;
-    double k = 0, escape = 0;
+    double k = 0, escape = 0, escape_twice = 0, a = 0;
+    const double tau = optical_depth_ ? optical_depth_->evaluate(ShadingPoint{}, lambda_nm) : 0.0;
     for (int i = 0; i < m; ++i) {
         const double mu = (i + 0.5) / m;
         const double x = mu * (kCosines - 1);
         const int j = std::min(static_cast<int>(x), kCosines - 2);
-        // E as lookupE returns it: F itself for a smooth coating, so that K = eta^2 (1 - Fbar).
+        // E as lookupE returns it: F itself for a smooth coating, so that K = eta^2 X.
         const double e = distribution_.effectivelySmooth()
                              ? coatingReflectance(mu, lambda_nm)
                              : t.e[j] + (x - j) * (t.e[j + 1] - t.e[j]);
-        k += 2.0 * (1.0 - e) * mu / m;
-        escape += 2.0 * (1.0 - coatingReflectance(mu, lambda_nm)) * mu / m;
+        const double tr = coatingTransmittance(mu, lambda_nm);
+        const double f = coatingReflectance(mu, lambda_nm);
+        k += 2.0 * (1.0 - e) * tr * mu / m;
+        escape += 2.0 * (1.0 - f) * tr * mu / m;
+        escape_twice += 2.0 * (1.0 - f) * tr * tr * mu / m;
+        // A = 2 int exp(-2 tau / m) m dm over inside cosines m (here the grid's mu).
+        a += tau > 0 ? 2.0 * std::exp(-2.0 * tau / mu) * mu / m : 2.0 * mu / m;
     }
     t.k = k;
-    t.fbar = 1.0 - escape / (eta * eta);
+    t.escape = escape / (eta * eta);
+    t.fbar = (tau > 0 ? a : 1.0) - escape_twice / (eta * eta);
     return t;
 }
 
@@ -145,6 +165,12 @@ double CoatedDiffuseMaterial::internalReflectance(double lambda_nm) const {
     const Table& a = tableAt(lambda_nm, &t, &b);
     return (1 - t) * a.fbar + t * b->fbar;
 }
+double CoatedDiffuseMaterial::escapingFraction(double lambda_nm) const {
+    double t;
+    const Table* b;
+    const Table& a = tableAt(lambda_nm, &t, &b);
+    return (1 - t) * a.escape + t * b->escape;
+}
 
 SampledSpectrum CoatedDiffuseMaterial::specularF(double cos, const SampledWavelengths& wl) const {
     SampledSpectrum f;
@@ -160,8 +186,10 @@ SampledSpectrum CoatedDiffuseMaterial::diffuse(const ShadingPoint& at, double mu
     for (int i = 0; i < SampledWavelengths::N; ++i) {
         const double l = wl.lambda_nm(i);
         const double fbar = internalReflectance(l), k = escapeNormalisation(l);
-        const double value = rho[i] * (1.0 - lookupE(mu_i, l)) * (1.0 - lookupE(mu_o, l)) *
-                             (1.0 - fbar) / (kPi * k * (1.0 - rho[i] * fbar));
+        const double x = escapingFraction(l);
+        double value = rho[i] * (1.0 - lookupE(mu_i, l)) * (1.0 - lookupE(mu_o, l)) * x /
+                       (kPi * k * (1.0 - rho[i] * fbar));
+        if (optical_depth_) value *= coatingTransmittance(mu_i, l) * coatingTransmittance(mu_o, l);
         f[i] = static_cast<float>(value);
     }
     return f;

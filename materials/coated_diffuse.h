@@ -15,7 +15,23 @@
 //   int (f_spec + f_d) cos dwi = E(mu_o) + (1 - E(mu_o)) (1 - Fbar) / (1 - rho Fbar)  <=  1,
 //
 // exactly 1 for rho = 1: a white base under a clear coating loses nothing. E is tabulated at
-// construction (32 cosines; every 5 nm when the index or the film varies with wavelength).
+// construction (32 cosines; every 5 nm when the index, the film or the optical depth varies with
+// wavelength).
+//
+// An absorbing coating (optical depth tau >= 0 at normal incidence, pbrt-v4's layer `thickness`
+// with its default albedo 0) transmits T(mu) = exp(-tau / mu_t) on each pass, mu_t = sqrt(1 - (1 -
+// mu^2) / eta^2) the refracted cosine of the outside cosine mu. Summing the same series with T in
+// every pass:
+//
+//   f_d = rho (1 - E(mu_i)) T(mu_i) (1 - E(mu_o)) T(mu_o) X / (pi K (1 - rho Fbar))
+//
+// with K = 2 int (1 - E) T mu dmu, X = 2/eta^2 int (1 - F) T mu dmu the part of the base's diffuse
+// light that crosses the coating and escapes, and Fbar = A - 2/eta^2 int (1 - F) T^2 mu dmu, A =
+// 2 int_0^1 exp(-2 tau / m) m dm, the part that comes back to the base (the inside integrals taken
+// outside by reciprocity and n^2 cos dw invariance, as above). tau = 0 gives T = 1, X = 1 - Fbar,
+// A = 1: the clear coating. For a smooth coating K = eta^2 X and f_d is the exact series sum; then
+//
+//   int (f_spec + f_d) cos dwi = F(mu_o) + rho (1 - F(mu_o)) T(mu_o) X / (1 - rho Fbar).
 //
 // | parameter | unit | range                                      |
 // |-----------|------|--------------------------------------------|
@@ -23,6 +39,7 @@
 // | ior       | 1    | > 0, default 1.5                           |
 // | roughness | 1    | GGX alpha in [0, 1] (isotropic), default 0 |
 // | thin film | nm   | optional film on the coating               |
+// | optical depth | 1 | >= 0, default 0 (clear); may vary with lambda |
 #pragma once
 
 #include <optional>
@@ -36,8 +53,10 @@ namespace candela {
 
 class CoatedDiffuseMaterial final : public Material {
   public:
+    // optical_depth: nullptr for a clear coating.
     CoatedDiffuseMaterial(SpectrumTextureRef albedo, SpectrumTextureRef ior, double roughness,
-                          std::optional<ThinFilm> film, double min_nm, double max_nm);
+                          std::optional<ThinFilm> film, double min_nm, double max_nm,
+                          SpectrumTextureRef optical_depth = nullptr);
     unsigned flags() const override;
     SampledSpectrum eval(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
                          const SampledWavelengths& wl) const override;
@@ -46,15 +65,18 @@ class CoatedDiffuseMaterial final : public Material {
     BsdfSample sample(const ShadingPoint& at, const Vec3& wo, const SampledWavelengths& wl,
                       double uc, double u1, double u2) const override;
 
-    // The tabulated quantities at one wavelength (for tests): E(mu), K and Fbar.
+    // The tabulated quantities at one wavelength (for tests): E(mu), K, Fbar and X.
     double specularAlbedo(double mu, double lambda_nm) const;
     double escapeNormalisation(double lambda_nm) const;
     double internalReflectance(double lambda_nm) const;
+    double escapingFraction(double lambda_nm) const;
+    // T(mu): the coating's transmittance along the refracted direction of outside cosine mu.
+    double coatingTransmittance(double mu, double lambda_nm) const;
 
   private:
-    struct Table {              // at one wavelength
-        std::vector<double> e;  // E(mu_j), mu_j = j / (kCosines - 1)
-        double k = 1, fbar = 0;
+    struct Table {                           // at one wavelength
+        std::vector<double> e;               // E(mu_j), mu_j = j / (kCosines - 1)
+        double k = 1, fbar = 0, escape = 1;  // K, Fbar, X
     };
     static constexpr int kCosines = 32;
     double coatingReflectance(double cos, double lambda_nm) const;
@@ -67,7 +89,7 @@ class CoatedDiffuseMaterial final : public Material {
     SampledSpectrum diffuse(const ShadingPoint& at, double mu_o, double mu_i,
                             const SampledWavelengths& wl) const;
 
-    SpectrumTextureRef albedo_, ior_;
+    SpectrumTextureRef albedo_, ior_, optical_depth_;  // optical_depth_ may be null
     TrowbridgeReitz distribution_;
     std::optional<ThinFilm> film_;
     double min_nm_, step_nm_;

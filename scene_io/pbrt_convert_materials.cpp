@@ -222,10 +222,14 @@ std::optional<json> Converter::material(const PbrtStatement& st, const std::stri
         if (m["ior"].is_object())
             unsupported("coating dispersion", st.loc, what + ": a spectral coating eta");
         if (auto r = roughness(p, true)) m["roughness"] = *r;
-        // pbrt's layered BSDF: a layer of optical depth `thickness` and albedo `albedo`
-        // between coating and base, sampled stochastically; Candela's coating has none.
+        // pbrt's layered BSDF: a layer of optical depth `thickness` (default 0.01) and albedo
+        // `albedo` (default 0) between coating and base, walked stochastically. With albedo 0 the
+        // layer only attenuates, exp(-thickness / cos) a pass: Candela's coating_optical_depth.
+        // A scattering layer (albedo > 0) is not modelled.
         if (p.find("albedo")) unsupported("coating albedo", st.loc, what + ": coating albedo");
-        p.findTyped("thickness", {"float"});
+        const double thickness = p.getFloat("thickness", 0.01);
+        if (!(thickness >= 0)) fail(st.loc, what + ": \"thickness\" must be >= 0");
+        m["coating_optical_depth"] = thickness;
         p.getInt("maxdepth", 10);
         p.getInt("nsamples", 1);
         p.findTyped("g", {"float"});

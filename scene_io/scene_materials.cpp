@@ -62,7 +62,8 @@ class MaterialReader {
                 ior(ctx_.require(v, at, "ior"), at.key("ior")), thickness_mm * 1e-3,  // mm -> m
                 optionalAbsorption(v, at));
         } else if (type == "coated_diffuse") {
-            ctx_.checkKeys(v, at, {"type", "albedo", "ior", "roughness", "coating"});
+            ctx_.checkKeys(
+                v, at, {"type", "albedo", "ior", "roughness", "coating", "coating_optical_depth"});
             SpectrumTextureRef n = ctx_.find(v, "ior") ? ior(*ctx_.find(v, "ior"), at.key("ior"))
                                                        : constantTexture(1.5, min_nm_, max_nm_);
             double alpha = 0;
@@ -73,8 +74,8 @@ class MaterialReader {
                               "alpha_v]");
                 alpha = unitInterval(*r, at.key("roughness"));
             }
-            out.material = std::make_unique<CoatedDiffuseMaterial>(albedo(v, at), n, alpha,
-                                                                   film(v, at), min_nm_, max_nm_);
+            out.material = std::make_unique<CoatedDiffuseMaterial>(
+                albedo(v, at), n, alpha, film(v, at), min_nm_, max_nm_, opticalDepth(v, at));
         } else {
             ctx_.fail(at.key("type"),
                       "unknown material type \"" + type +
@@ -117,8 +118,8 @@ class MaterialReader {
             if (name == "bilinear")
                 filter = TextureFilter::Bilinear;
             else if (name != "trilinear")
-                ctx_.fail(fat, "unknown filter \"" + name +
-                                   "\" (known: \"trilinear\", \"bilinear\")");
+                ctx_.fail(fat,
+                          "unknown filter \"" + name + "\" (known: \"trilinear\", \"bilinear\")");
         }
         needs_uv_ = true;
         try {
@@ -216,6 +217,24 @@ class MaterialReader {
         std::vector<double> out;
         for (size_t i = 0; i < 3; ++i) out.push_back(ctx_.number(v[i], at.index(i)));
         return out;
+    }
+
+    // coated_diffuse's "coating_optical_depth": a number or spectrum >= 0 (dimensionless).
+    SpectrumTextureRef opticalDepth(const json& v, const JsonLoc& at) const {
+        const json* a = ctx_.find(v, "coating_optical_depth");
+        if (!a) return nullptr;
+        const JsonLoc aat = at.key("coating_optical_depth");
+        if (a->is_number()) {  // one number: the same at every wavelength (one table)
+            const double tau = ctx_.number(*a, aat);
+            if (!(std::isfinite(tau) && tau >= 0))
+                ctx_.fail(aat, "the coating's optical depth must be >= 0, got " + a->dump());
+            return constantTexture(tau, min_nm_, max_nm_);
+        }
+        const Spectrum s = parseSpectrum(ctx_, *a, aat, SpectrumUse::Light);
+        checkEverywhere(
+            s, aat, [](double x) { return std::isfinite(x) && x >= 0; },
+            "the coating's optical depth must be >= 0");
+        return constantTexture(s, min_nm_, max_nm_);
     }
 
     SpectrumTextureRef optionalAbsorption(const json& v, const JsonLoc& at) const {

@@ -94,10 +94,12 @@ inline std::shared_ptr<Material> glass(double n, double alpha) {
     return std::make_shared<DielectricMaterial>(
         constantTexture(n, 360, 830), 1.0, TrowbridgeReitz(alpha, alpha), nullptr, std::nullopt);
 }
-inline std::shared_ptr<Material> paint(double albedo, double ior, double alpha) {
-    return std::make_shared<CoatedDiffuseMaterial>(constantTexture(albedo, 360, 830),
-                                                   constantTexture(ior, 360, 830), alpha,
-                                                   std::nullopt, 360, 830);
+// optical_depth > 0: an absorbing coating (coated_diffuse.h).
+inline std::shared_ptr<Material> paint(double albedo, double ior, double alpha,
+                                       double optical_depth = 0) {
+    return std::make_shared<CoatedDiffuseMaterial>(
+        constantTexture(albedo, 360, 830), constantTexture(ior, 360, 830), alpha, std::nullopt, 360,
+        830, optical_depth > 0 ? constantTexture(optical_depth, 360, 830) : nullptr);
 }
 
 class MicrofacetCoordinates {

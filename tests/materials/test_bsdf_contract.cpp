@@ -113,6 +113,9 @@ std::vector<Case> roughCases() {
         name << "coated_diffuse albedo 0.5 alpha " << alpha;
         cases.push_back({name.str(), paint(0.5, 1.5, alpha), Kind::kCoated});
     }
+    cases.push_back(
+        {"coated_diffuse albedo 0.8 alpha 0.3 optical depth 0.2", paint(0.8, 1.5, 0.3, 0.2),
+         Kind::kCoated});
     return cases;
 }
 std::vector<Case> allCases() {

@@ -190,6 +190,14 @@ TEST_CASE("pbrt import: named spectra, RGB uplifts and the conductor's reflectan
         CHECK(ior["nm"][0] == 300);
         CHECK(ior["values"][0].get<double>() == Approx(1.5527702635739).epsilon(1e-12));
     }
+    SECTION("coateddiffuse thickness: the coating's optical depth, pbrt-v4's 0.01 by default") {
+        const PbrtImport plain =
+            importText("WorldBegin\nMaterial \"coateddiffuse\"\nShape \"sphere\"\n");
+        CHECK(plain.scene["materials"]["material_1"]["coating_optical_depth"] == 0.01);
+        const PbrtImport thick = importText(
+            "WorldBegin\nMaterial \"coateddiffuse\" \"float thickness\" 0.25\nShape \"sphere\"\n");
+        CHECK(thick.scene["materials"]["material_1"]["coating_optical_depth"] == 0.25);
+    }
     SECTION("conductor reflectance r: eta 1, k = 2 sqrt(r) / sqrt(1 - r) (r = 0.5: k = 2)") {
         const PbrtImport got = importText(
             "WorldBegin\nMaterial \"conductor\" \"float reflectance\" 0.5\nShape \"sphere\"\n");
@@ -267,6 +275,8 @@ TEST_CASE("pbrt import: malformed input is an InputError naming the file and lin
         {"WorldBegin\nNamedMaterial \"nope\"\n", "test.pbrt:2: NamedMaterial: no material"},
         {"WorldBegin\nShape \"sphere\" \"point3 P\" [ 1 2 ]\n", "test.pbrt:2: point parameter"},
         {"WorldBegin\nAttributeEnd\n", "test.pbrt:2: unmatched AttributeEnd"},
+        {"WorldBegin\nMaterial \"coateddiffuse\" \"float thickness\" -0.5\n",
+         "test.pbrt:2: Material \"coateddiffuse\": \"thickness\" must be >= 0"},
         {"WorldBegin\nShape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] "
          "\"integer indices\" [0 1 5]\n",
          "test.pbrt:2: Shape \"trianglemesh\": index 5 is out of range"},

@@ -140,6 +140,18 @@ TEST_CASE("thin films, panes and coatings load with their parameters", "[io][ana
     const LoadedScene c2 =
         loadMaterial(R"({"type": "coated_diffuse", "albedo": 0.5, "ior": 1.3, "roughness": 0.2})");
     CHECK((materialOf<CoatedDiffuseMaterial>(c2).flags() & kBsdfGlossy) != 0);
+    // An absorbing coating: T(mu) = exp(-tau / mu_t), at normal incidence exp(-0.2); a spectral
+    // optical depth varies with lambda (here 0.1 at 400 nm to 0.5 at 700 nm: 0.3 at 550 nm).
+    const LoadedScene c3 = loadMaterial(
+        R"({"type": "coated_diffuse", "albedo": 0.5, "coating_optical_depth": 0.2})");
+    CHECK(materialOf<CoatedDiffuseMaterial>(c3).coatingTransmittance(1.0, 550) ==
+          Approx(std::exp(-0.2)).epsilon(1e-12));
+    const LoadedScene c4 = loadMaterial(R"({"type": "coated_diffuse", "albedo": 0.5,
+        "coating_optical_depth": {"nm": [400, 700], "values": [0.1, 0.5]}})");
+    CHECK(materialOf<CoatedDiffuseMaterial>(c4).coatingTransmittance(1.0, 550) ==
+          Approx(std::exp(-0.3)).epsilon(1e-9));
+    CHECK(materialOf<CoatedDiffuseMaterial>(c4).coatingTransmittance(1.0, 400) ==
+          Approx(std::exp(-0.1)).epsilon(1e-9));
 
     // Absorption inside a closed shape is accepted.
     CHECK_NOTHROW(loadMaterial(R"({"type": "dielectric", "ior": 1.5, "absorption_per_m": 2})"));
@@ -176,6 +188,13 @@ TEST_CASE("bad material input names the file, the line and the key path", "[io]"
         {"negative ior", R"({"type": "thin_dielectric", "ior": -1.5, "thickness_mm": 4})",
          "materials.m.ior", "> 0", "rectangle"},
         {"negative k", R"({"type": "conductor", "eta": 1.2, "k": -0.5})", "materials.m.k", ">= 0"},
+        {"negative coating optical depth",
+         R"({"type": "coated_diffuse", "albedo": 0.5, "coating_optical_depth": -0.1})",
+         "materials.m.coating_optical_depth", ">= 0"},
+        {"coating optical depth negative somewhere",
+         R"({"type": "coated_diffuse", "albedo": 0.5,
+             "coating_optical_depth": {"nm": [400, 700], "values": [0.1, -0.5]}})",
+         "materials.m.coating_optical_depth", ">= 0"},
         {"eta zero somewhere",
          R"({"type": "conductor", "eta": {"nm": [300, 830], "values": [1, 0]}, "k": 1})",
          "materials.m.eta", "nm"},
