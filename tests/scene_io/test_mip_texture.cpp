@@ -15,6 +15,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -264,4 +265,46 @@ TEST_CASE("every distinct colour of a texture is fitted once and read back at it
     });
     loadImageTexture(four, TextureEncoding::Srgb, {1, 1, 1}, TextureFilter::Bilinear);
     CHECK(lastImageTextureStats().distinct_colours == 4);
+}
+
+TEST_CASE("MIP: after a mirror the cone goes on widening over the whole path", "[analytic][io]") {
+    // The checkerboard quad of the test above seen through a flat mirror: the camera looks along
+    // +x at a small mirror (2 cm, n = 1, k = 1000: R = 1 - 4e-6 at 45 deg) tilted 45 deg at height
+    // H = 0.6 m above the quad point (u, v), which sends the centre ray straight down onto it.
+    // The cone reaches the mirror D1 from the camera and goes on with its spread unchanged (a flat
+    // mirror neither focuses nor spreads), so it meets the quad head-on with the width of a path
+    // of D1 + H: level log2(D1 + H), read as above, L = rho_200 - (rho_200 - m) log2(D1 + H).
+    // Restarting the cone at the mirror would read level log2(0.6) -> 0 (rho_200), a difference
+    // of 0.27 per level. The mirror hides 2.5e-4 of the quad point's cosine-weighted dome and
+    // shows it the dome again by reflection.
+    const double rho200 = srgbToLinear(200), m = 0.5 * (srgbToLinear(50) + srgbToLinear(200));
+    const double u = 32.5 / 64, v = 1 - 31.5 / 64, h = 0.6, s = 0.02;
+    const double a = s / std::sqrt(2.0);
+    // edge_u x edge_v = (0, s, 0) x (a, 0, -a) = -s a (1, 0, 1): the mirror faces -x and down.
+    std::ostringstream mirror;
+    mirror.precision(17);
+    mirror << R"({"type": "rectangle", "material": "mirror", "origin": [)" << u - 0.5 * a << ", "
+           << v - 0.5 * s << ", " << h + 0.5 * a << R"(], "edge_u": [0, )" << s
+           << R"(, 0], "edge_v": [)" << a << ", 0, " << -a << "]}";
+    const std::string text = R"({"format": "candela/1",
+  "materials": {"tex": {"type": "diffuse", "albedo": {"texture": "checker64.png", "encoding": "sRGB"}},
+                "mirror": {"type": "conductor", "eta": 1, "k": 1000}},
+  "shapes": [{"type": "mesh", "file": "textured_quad.obj", "material": "tex"}, )" +
+                             mirror.str() + R"(],
+  "lights": [{"type": "dome", "spectrum": "E", "radiance": {"value": 1, "unit": "W/m2/sr/nm"}}]})";
+    const LoadedScene scene =
+        loadSceneFromText(text, "mirror.json", CANDELA_TEST_DATA_DIR "/scene_io");
+    PathSettings settings;
+    settings.max_depth = 4;
+    const PathTracer tracer(*scene.scene, settings);
+    const SampledWavelengths wl = SampledWavelengths::fixed(550);
+    for (double level : {0.25, 0.5, 0.75}) {
+        const double d1 = std::pow(2.0, level) - h;
+        const PerspectiveCamera camera({u - d1, v, h}, {u, v, h}, {0, 0, 1}, 90, 128, 128);
+        auto sampler = Sampler::independent(3, 1, 0);
+        const double got = tracer.radiance(camera.generateRay(64, 64), wl, sampler,
+                                           RayCone{0, camera.pixelSpreadAngle_rad()})[0];
+        INFO("D1 = " << d1 << " m, H = " << h << " m, level " << level);
+        CHECK(got == Approx(rho200 - (rho200 - m) * level).margin(2e-4));
+    }
 }
