@@ -6,9 +6,10 @@
 //    in the bin, every sample counting once (as pbrt-v4's SpectralFilm averages per bucket). A
 //    flat spectrum therefore reads flat in every bin that has a sample. Within a bin the samples
 //    follow the wavelength sampler's density p, so the mean estimates the p-weighted average of L
-//    over the bin; p changes by at most 0.25% across a 1 nm bin and 2.5% across a 10 nm bin
-//    (spectral/wavelength_sampler.h), so that differs from the plain bin average by at most that
-//    fraction of L's own change across the bin. A bin no sample of the pixel fell in (few samples, narrow bins) is interpolated
+//    over the bin; over 360-830 nm p changes by at most 0.25% across a 1 nm bin and 2.5% across
+//    a 10 nm bin (spectral/wavelength_sampler.h; tests/spectral/test_wavelength_sampler.cpp), so
+//    that differs from the plain bin average by at most that fraction of L's own change across
+//    the bin. A bin no sample of the pixel fell in (few samples, narrow bins) is interpolated
 //    linearly between the nearest bins that have one, so a flat spectrum reads flat in every
 //    bin. The estimate is consistent, not unbiased: its bias falls as 1/n with the samples in
 //    the bin. (With the Sobol sampler and 16 spp, every 10 nm bin of 360-830 nm has a sample.)

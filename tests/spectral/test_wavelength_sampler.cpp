@@ -60,45 +60,45 @@ TEST_CASE("wavelength sampler: each lane's samples follow the pdf (chi-square)",
     // Lane steps: the default 1/N and the sampler's lattice step for 16 samples of 4 lanes
     // ((1 + 1/16) / 4): a lane's marginal is the pdf whatever the step.
     for (const double lane_step : {0.0, 0.265625})
-    for (const Range& r : kRanges) {
-        for (int active = 1; active <= SampledWavelengths::N; ++active) {
-            const WavelengthSampler s(r.lo, r.hi, active);
-            std::vector<double> expected(bins);
-            const double w = (r.hi - r.lo) / bins;
-            for (int b = 0; b < bins; ++b)
-                expected[b] = n * integrate([&](double l) { return s.pdf_per_nm(l); }, r.lo + b * w,
-                                            r.lo + (b + 1) * w, 2000);
-            std::vector<std::vector<int>> counts(active, std::vector<int>(bins, 0));
-            std::mt19937_64 gen(1234 + active);
-            std::uniform_real_distribution<double> u(0.0, 1.0);
-            for (int k = 0; k < n; ++k) {
-                const SampledWavelengths wl = s.sample(u(gen), lane_step);
-                REQUIRE(wl.activeLanes() == active);
-                for (int i = 0; i < SampledWavelengths::N; ++i) {
-                    const double l = wl.lambda_nm(i);
-                    REQUIRE(l >= r.lo);
-                    REQUIRE(l <= r.hi);
-                    if (i < active) {
-                        // The pdf a lane carries is the density it was drawn from.
-                        REQUIRE(wl.pdf(i) == Approx(s.pdf_per_nm(l)).epsilon(1e-3));
-                        ++counts[i][std::min(bins - 1, static_cast<int>((l - r.lo) / w))];
-                    } else {
-                        REQUIRE(wl.pdf(i) == 0.0f);  // inactive lanes carry nothing
-                        REQUIRE(wl.estimatorWeight()[i] == 0.0f);
+        for (const Range& r : kRanges) {
+            for (int active = 1; active <= SampledWavelengths::N; ++active) {
+                const WavelengthSampler s(r.lo, r.hi, active);
+                std::vector<double> expected(bins);
+                const double w = (r.hi - r.lo) / bins;
+                for (int b = 0; b < bins; ++b)
+                    expected[b] = n * integrate([&](double l) { return s.pdf_per_nm(l); },
+                                                r.lo + b * w, r.lo + (b + 1) * w, 2000);
+                std::vector<std::vector<int>> counts(active, std::vector<int>(bins, 0));
+                std::mt19937_64 gen(1234 + active);
+                std::uniform_real_distribution<double> u(0.0, 1.0);
+                for (int k = 0; k < n; ++k) {
+                    const SampledWavelengths wl = s.sample(u(gen), lane_step);
+                    REQUIRE(wl.activeLanes() == active);
+                    for (int i = 0; i < SampledWavelengths::N; ++i) {
+                        const double l = wl.lambda_nm(i);
+                        REQUIRE(l >= r.lo);
+                        REQUIRE(l <= r.hi);
+                        if (i < active) {
+                            // The pdf a lane carries is the density it was drawn from.
+                            REQUIRE(wl.pdf(i) == Approx(s.pdf_per_nm(l)).epsilon(1e-3));
+                            ++counts[i][std::min(bins - 1, static_cast<int>((l - r.lo) / w))];
+                        } else {
+                            REQUIRE(wl.pdf(i) == 0.0f);  // inactive lanes carry nothing
+                            REQUIRE(wl.estimatorWeight()[i] == 0.0f);
+                        }
                     }
                 }
-            }
-            for (int i = 0; i < active; ++i) {
-                double chi2 = 0;
-                for (int b = 0; b < bins; ++b)
-                    chi2 +=
-                        (counts[i][b] - expected[b]) * (counts[i][b] - expected[b]) / expected[b];
-                INFO("range " << r.lo << "-" << r.hi << ", " << active << " active lanes, step "
-                              << lane_step << ", lane " << i << ": chi2 " << chi2);
-                CHECK(chi2 < chiSquareCritical(bins - 1));
+                for (int i = 0; i < active; ++i) {
+                    double chi2 = 0;
+                    for (int b = 0; b < bins; ++b)
+                        chi2 += (counts[i][b] - expected[b]) * (counts[i][b] - expected[b]) /
+                                expected[b];
+                    INFO("range " << r.lo << "-" << r.hi << ", " << active << " active lanes, step "
+                                  << lane_step << ", lane " << i << ": chi2 " << chi2);
+                    CHECK(chi2 < chiSquareCritical(bins - 1));
+                }
             }
         }
-    }
 }
 
 TEST_CASE("wavelength sampler: lanes are stratified, u_i = u + i / n in CDF space", "[analytic]") {
@@ -168,4 +168,24 @@ TEST_CASE("wavelength sampler: bad ranges and lane counts are input errors", "[a
     CHECK_THROWS_AS(WavelengthSampler(0, 500), InputError);
     CHECK_THROWS_AS(WavelengthSampler(400, 700, 0), InputError);
     CHECK_THROWS_AS(WavelengthSampler(400, 700, SampledWavelengths::N + 1), InputError);
+}
+
+TEST_CASE("wavelength sampler: the density changes by at most 0.25% across 1 nm over 360-830 nm",
+          "[analytic]") {
+    // transport/film.h relies on this: a bin's sample mean weighs the bin by p, so it differs from
+    // the plain bin average by at most p's relative change across the bin. By hand, from the
+    // header's mixture p = 3/4 / 470 + 1/4 c / cosh^2(0.0072 (l - 538)), c = 0.0072 /
+    // (tanh(0.0072 * 292) + tanh(0.0072 * 178)) = 1 / 253.8 per nm: the largest relative change
+    // of p over 1 nm is 0.246% and over 10 nm 2.49% (both on the blue flank, near 430 nm, where
+    // cosh^2 falls fastest against the uniform floor). The sampler's 0.5 nm cells step p; it is
+    // read at cell centres.
+    const WavelengthSampler s(360, 830);
+    for (double bin_nm : {1.0, 10.0}) {
+        double largest = 0;
+        for (double l = 360.25; l + bin_nm <= 830; l += 0.5)
+            largest = std::max(largest, std::abs(s.pdf_per_nm(l + bin_nm) / s.pdf_per_nm(l) - 1));
+        INFO(bin_nm << " nm bins: largest relative change " << largest);
+        CHECK(largest <= 0.0025 * bin_nm);
+        CHECK(largest >= 0.00240 * bin_nm);  // the hand figure, not a loose bound
+    }
 }
