@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/sin_cos.h"
+
 namespace candela {
 
 Vec3 sampleUniformDiskConcentric(double u1, double u2) {
@@ -13,15 +15,21 @@ Vec3 sampleUniformDiskConcentric(double u1, double u2) {
     const double a = 2.0 * u1 - 1.0;
     const double b = 2.0 * u2 - 1.0;
     if (a == 0.0 && b == 0.0) return {0, 0, 0};
-    double r, phi;
+    // phi = (pi/4) (b/a), or pi/2 - (pi/4) (a/b): both within pi/4 of 0 or pi/2, so the
+    // polynomial kernels apply without range reduction (cos(pi/2 - t) = sin t and back).
+    double r, sin_phi, cos_phi;
     if (std::abs(a) > std::abs(b)) {
         r = a;
-        phi = (kPi / 4.0) * (b / a);
+        const double phi = (kPi / 4.0) * (b / a);
+        sin_phi = sinKernel(phi);
+        cos_phi = cosKernel(phi);
     } else {
         r = b;
-        phi = (kPi / 2.0) - (kPi / 4.0) * (a / b);
+        const double t = (kPi / 4.0) * (a / b);
+        sin_phi = cosKernel(t);
+        cos_phi = sinKernel(t);
     }
-    return {r * std::cos(phi), r * std::sin(phi), 0.0};
+    return {r * cos_phi, r * sin_phi, 0.0};
 }
 
 Vec3 sampleCosineHemisphere(double u1, double u2) {
@@ -35,15 +43,17 @@ Vec3 sampleUniformSphere(double u1, double u2) {
     // Archimedes: z uniform in [-1, 1] is uniform on the sphere.
     const double z = 1.0 - 2.0 * u1;
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    const double phi = 2.0 * kPi * u2;
-    return {r * std::cos(phi), r * std::sin(phi), z};
+    double sin_phi, cos_phi;
+    sinCos(2.0 * kPi * u2, &sin_phi, &cos_phi);
+    return {r * cos_phi, r * sin_phi, z};
 }
 
 Vec3 sampleUniformHemisphere(double u1, double u2) {
     const double z = 1.0 - u1;  // in (0, 1]
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    const double phi = 2.0 * kPi * u2;
-    return {r * std::cos(phi), r * std::sin(phi), z};
+    double sin_phi, cos_phi;
+    sinCos(2.0 * kPi * u2, &sin_phi, &cos_phi);
+    return {r * cos_phi, r * sin_phi, z};
 }
 
 Vec3 sampleUniformCone(double u1, double u2, double cos_theta_max) {
@@ -52,8 +62,9 @@ Vec3 sampleUniformCone(double u1, double u2, double cos_theta_max) {
     // 1 - cos^2 loses everything for tiny cones; (1 - c)(1 + c) keeps the digits.
     const double one_minus = u1 * (1.0 - cos_theta_max);
     const double sin_theta = std::sqrt(std::max(0.0, one_minus * (1.0 + cos_theta)));
-    const double phi = 2.0 * kPi * u2;
-    return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
+    double sin_phi, cos_phi;
+    sinCos(2.0 * kPi * u2, &sin_phi, &cos_phi);
+    return {sin_theta * cos_phi, sin_theta * sin_phi, cos_theta};
 }
 
 void sampleUniformTriangle(double u1, double u2, double* b0, double* b1) {

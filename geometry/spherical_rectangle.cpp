@@ -18,6 +18,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/sin_cos.h"
+
 namespace candela {
 
 SphericalRectangle::SphericalRectangle(const Vec3& ref, const Vec3& corner, const Vec3& x_hat,
@@ -83,7 +85,8 @@ void SphericalRectangle::sample(double u1, double u2, double* s, double* t) cons
     //   c = sign(f) / sqrt(f^2 + b0^2),  f = (cos(au) b0 - b1) / sin(au) = (cos(phi) b0 + b1) /
     //   sin(phi); written as sign(num) * den / sqrt(num^2 + b0^2 den^2) so sin(phi) = 0 is fine.
     const double a = u1 * omega_sr_;
-    const double cos_a = std::cos(a), sin_a = std::sin(a);
+    double sin_a, cos_a;
+    sinCos(a, &sin_a, &cos_a);
     const double cos_phi = cos_a * cos23 + sin_a * sin23;
     const double sin_phi = sin_a * cos23 - cos_a * sin23;
     const double num = cos_phi * b0 + b1;
