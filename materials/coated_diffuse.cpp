@@ -181,7 +181,7 @@ SampledSpectrum CoatedDiffuseMaterial::specularF(double cos, const SampledWavele
 
 SampledSpectrum CoatedDiffuseMaterial::diffuse(const ShadingPoint& at, double mu_o, double mu_i,
                                                const SampledWavelengths& wl) const {
-    const SampledSpectrum rho = albedo_->evaluate(at, wl);
+    const SampledSpectrum rho = albedo_->valueAt(at, wl);
     SampledSpectrum f;
     for (int i = 0; i < SampledWavelengths::N; ++i) {
         const double l = wl.lambda_nm(i);
@@ -201,7 +201,7 @@ double CoatedDiffuseMaterial::specularProbability(const ShadingPoint& at, double
     for (int i = 0; i < SampledWavelengths::N; ++i)
         e[i] = static_cast<float>(lookupE(mu_o, wl.lambda_nm(i)));
     const double es = activeLaneMean(e, wl);
-    const double rho = activeLaneMean(albedo_->evaluate(at, wl), wl);
+    const double rho = activeLaneMean(albedo_->valueAt(at, wl), wl);
     const double total = es + (1.0 - es) * rho;
     return total > 0 ? es / total : 1.0;
 }

@@ -23,7 +23,7 @@ double ConductorMaterial::reflectance(const ShadingPoint& at, double cos_i,
 
 SampledSpectrum ConductorMaterial::fresnel(const ShadingPoint& at, double cos_i,
                                            const SampledWavelengths& wl) const {
-    const SampledSpectrum eta = eta_->evaluate(at, wl), k = k_->evaluate(at, wl);
+    const SampledSpectrum eta = eta_->valueAt(at, wl), k = k_->valueAt(at, wl);
     SampledSpectrum r;
     for (int i = 0; i < SampledWavelengths::N; ++i) {
         const std::complex<double> n(eta[i], k[i]);

@@ -9,7 +9,7 @@ SampledSpectrum DiffuseMaterial::eval(const ShadingPoint& at, const Vec3& wo, co
                                       const SampledWavelengths& wl) const {
     // wo exactly in the plane (a grazing hit) still reflects: a Lambertian ignores wo.
     if (wo.z < 0 || !(wi.z > 0)) return SampledSpectrum(0.0f);
-    return albedo_->evaluate(at, wl) * static_cast<float>(1.0 / kPi);
+    return albedo_->valueAt(at, wl) * static_cast<float>(1.0 / kPi);
 }
 
 double DiffuseMaterial::pdf(const ShadingPoint&, const Vec3& wo, const Vec3& wi,
@@ -26,7 +26,7 @@ BsdfSample DiffuseMaterial::sample(const ShadingPoint& at, const Vec3& wo,
     s.wi = sampleCosineHemisphere(u1, u2);
     s.pdf = cosineHemispherePdf(s.wi.z);
     if (!(s.pdf > 0)) return BsdfSample{};
-    s.f = albedo_->evaluate(at, wl) * static_cast<float>(1.0 / kPi);
+    s.f = albedo_->valueAt(at, wl) * static_cast<float>(1.0 / kPi);
     s.flags = kBsdfReflection | kBsdfDiffuse;
     return s;
 }

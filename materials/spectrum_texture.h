@@ -31,10 +31,19 @@ class SpectrumTexture {
     virtual ~SpectrumTexture() = default;
     virtual SampledSpectrum evaluate(const ShadingPoint& at,
                                      const SampledWavelengths& wl) const = 0;
+    // The same as evaluate(at, wl), without the virtual call for a spectrum that is the same
+    // everywhere (the usual material parameter), for the materials' hot paths.
+    SampledSpectrum valueAt(const ShadingPoint& at, const SampledWavelengths& wl) const {
+        return uniform_ ? uniform_->sample(wl) : evaluate(at, wl);
+    }
     // The same value at one wavelength in double precision (for closed forms and tests).
     virtual double evaluate(const ShadingPoint& at, double lambda_nm) const = 0;
     // True if the value is the same at every wavelength (an index that does not disperse).
     virtual bool isConstantInWavelength() const = 0;
+
+  protected:
+    // Set by textures whose evaluate(at, wl) is this table's sample(wl) at every point.
+    const DenseSpectrum* uniform_ = nullptr;
 };
 
 // A spectrum, the same everywhere on the surface, tabulated at 1 nm for the hot loop.
@@ -42,7 +51,11 @@ class ConstantSpectrumTexture final : public SpectrumTexture {
   public:
     ConstantSpectrumTexture(const Spectrum& s, double min_nm, double max_nm,
                             bool constant_in_lambda)
-        : spectrum_(s), dense_(s, min_nm, max_nm), constant_(constant_in_lambda) {}
+        : spectrum_(s), dense_(s, min_nm, max_nm), constant_(constant_in_lambda) {
+        uniform_ = &dense_;
+    }
+    ConstantSpectrumTexture(const ConstantSpectrumTexture&) = delete;  // uniform_ points inside
+    ConstantSpectrumTexture& operator=(const ConstantSpectrumTexture&) = delete;
     SampledSpectrum evaluate(const ShadingPoint&, const SampledWavelengths& wl) const override {
         return dense_.sample(wl);
     }
