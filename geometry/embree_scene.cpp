@@ -371,6 +371,7 @@ bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
     // if the refinement is ill-conditioned (a ray almost in the plane) or disagrees.
     double t = t_float;
     const double tolerance = 1e-4 * (1.0 + t_float + maxAbsComponent(o));
+    Vec3 triangle_normal;  // triangles' normals are the same at every point of the triangle
     if (a && a->kind == AnalyticPrim::kSphere) {
         double t0, t1;
         if (sphereRoots(*a, o, d, &t0, &t1)) {
@@ -385,7 +386,7 @@ bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
         } else {
             const TriangleMesh& mesh = *shape.triangles();
             p0 = mesh.positions[mesh.indices[3 * prim]];
-            n = shape.normalAt(p0, prim);
+            n = triangle_normal = shape.normalAt(p0, prim);
         }
         const double denom = dot(n, d);
         if (std::abs(denom) > 1e-9) {
@@ -399,7 +400,7 @@ bool EmbreeScene::intersect(const Ray& ray, SurfaceHit* hit) const {
         // Put the point exactly on the sphere: the normal is then exact too.
         hit->point = a->center + normalize(hit->point - a->center) * a->radius;
     }
-    hit->normal = shape.normalAt(hit->point, prim);
+    hit->normal = a ? shape.normalAt(hit->point, prim) : triangle_normal;
     hit->shape_id = id;
     hit->prim_id = prim;
     hit->b1 = rh.hit.u;

@@ -76,6 +76,10 @@ class Rectangle final : public Shape {
 
     Vec3 normalAt(const Vec3&, unsigned) const override { return normal_; }
     Vec3 tangentAt(const Vec3&, unsigned) const override { return u_hat_; }
+    // Shape's default, without its second virtual call (normalAt) at every vertex.
+    ShadingDetail shadingAt(const Vec3&, unsigned, double, double) const override {
+        return {normal_, 0, 0};
+    }
     const TriangleMesh* triangles() const override { return &mesh_; }
     bool plane(Vec3* point, Vec3* normal) const override {
         *point = origin_;
