@@ -22,13 +22,26 @@ class DenseSpectrum {
         for (int i = 0; i < n; ++i) values_[i] = static_cast<float>(s(min_nm + i));
     }
 
-    float operator()(double lambda_nm) const {
-        if (values_.empty()) return 0.0f;
+    float operator()(double lambda_nm) const { return at(position(lambda_nm)); }
+
+    // Where lambda_nm falls in the table: the cell and the fraction within it. The same for every
+    // table built over the same [min_nm, max_nm], so several tables read at one wavelength (the
+    // estimator's weightings) find it once.
+    struct Position {
+        int cell = -1;  // < 0: outside the table (the value is 0)
+        float t = 0;
+    };
+    Position position(double lambda_nm) const {
+        if (values_.empty()) return {};
         const double x = lambda_nm - min_nm_;
-        if (x < 0 || x > values_.size() - 1) return 0.0f;
+        if (x < 0 || x > values_.size() - 1) return {};
         const int i = std::min(static_cast<int>(x), static_cast<int>(values_.size()) - 2);
-        const float t = static_cast<float>(x - i);
-        return values_[i] + t * (values_[i + 1] - values_[i]);
+        return {i, static_cast<float>(x - i)};
+    }
+    float at(Position p) const {
+        if (p.cell < 0) return 0.0f;
+        const int i = p.cell;
+        return values_[i] + p.t * (values_[i + 1] - values_[i]);
     }
 
     SampledSpectrum sample(const SampledWavelengths& wl) const {

@@ -30,6 +30,7 @@ SpectralEstimator::SpectralEstimator(double min_nm, double max_nm, double bin_nm
     for (AlphaOpic a : kAlphaOpics)
         alpha_opic_[static_cast<int>(a)] =
             DenseSpectrum(alphaOpicActionSpectrum(a), min_nm, max_nm);
+    // All tables over [min_nm, max_nm]: one DenseSpectrum::position() serves them all.
 }
 
 double weightingIntegral(Weighting q, const Spectrum& s, double min_nm, double max_nm) {
@@ -55,9 +56,10 @@ void SpectralEstimator::weightedTotals(const SampledSpectrum& value, const Sampl
         const double wv = static_cast<double>(w[i]) * value[i];
         if (wv == 0) continue;
         const double l = wl.lambda_nm(i);
-        out[static_cast<int>(Weighting::Scotopic)] += scotopic_(l) * wv;
+        const DenseSpectrum::Position at = scotopic_.position(l);  // all tables share the range
+        out[static_cast<int>(Weighting::Scotopic)] += scotopic_.at(at) * wv;
         for (int a = 0; a < kAlphaOpicCount; ++a)
-            out[static_cast<int>(Weighting::SCone) + a] += alpha_opic_[a](l) * wv;
+            out[static_cast<int>(Weighting::SCone) + a] += alpha_opic_[a].at(at) * wv;
         const double photons = 1e6 * photonsPerJoule_mol_J(l) * wv;  // umol per J
         out[static_cast<int>(Weighting::Photons)] += photons;
         if (l >= kPhotosyntheticMin_nm && l <= kPhotosyntheticMax_nm)
@@ -82,13 +84,13 @@ void SpectralEstimator::accumulateTotals(const SampledSpectrum& value, const Sam
     for (int i = 0; i < SampledWavelengths::N; ++i) {
         const double wv = static_cast<double>(w[i]) * value[i];
         if (wv == 0) continue;
-        const double l = wl.lambda_nm(i);
-        const double y = ybar_(l);
+        const DenseSpectrum::Position at = ybar_.position(wl.lambda_nm(i));
+        const double y = ybar_.at(at);
         r[kRadiometric] += wv;
         r[kPhotometric] += kLuminousEfficacyMax_lm_W * y * wv;
-        r[kX] += xbar_(l) * wv * inv_ybar_integral_;
+        r[kX] += xbar_.at(at) * wv * inv_ybar_integral_;
         r[kY] += y * wv * inv_ybar_integral_;
-        r[kZ] += zbar_(l) * wv * inv_ybar_integral_;
+        r[kZ] += zbar_.at(at) * wv * inv_ybar_integral_;
     }
 }
 
