@@ -56,6 +56,18 @@ ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
     img.channel_names = spec.channelnames;
     for (const OIIO::ParamValue& p : spec.extra_attribs)
         img.attributes[p.name().string()] = p.get_string();
+    if (const OIIO::ParamValue* c = spec.find_attribute("chromaticities")) {
+        // Any count and numeric type, so a malformed attribute reaches the check that names it.
+        std::vector<double>& values = img.chromaticities.emplace();
+        const OIIO::TypeDesc t = c->type();
+        const bool numeric =
+            t.basetype != OIIO::TypeDesc::STRING && t.basetype != OIIO::TypeDesc::PTR &&
+            t.basetype != OIIO::TypeDesc::UNKNOWN && t.basetype != OIIO::TypeDesc::NONE;
+        if (numeric) {
+            const int count = static_cast<int>(t.basevalues()) * c->nvalues();
+            for (int i = 0; i < count; ++i) values.push_back(c->get_float_indexed(i));
+        }
+    }
 
     // Which file channel feeds R, G, B and A (-1: alpha absent, 1).
     const int n = spec.nchannels;

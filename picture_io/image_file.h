@@ -10,6 +10,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct ImageFile {
     std::string color_space;
     std::vector<std::string> channel_names;         // as in the file
     std::map<std::string, std::string> attributes;  // every metadata item, as text
+    // The "chromaticities" attribute's numbers as stored (OpenEXR's: red, green, blue and white
+    // CIE 1931 x, y, 8 floats), nullopt when the file has none; empty when it is not numbers.
+    // Not checked here: picture_io/image_primaries.h reads it for light and reflectance.
+    std::optional<std::vector<double>> chromaticities;
 
     const float* at(int x, int y) const {
         return &rgba[(static_cast<std::size_t>(y) * width + x) * 4];

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "picture_io/image_file.h"
+#include "picture_io/image_primaries.h"
 #include "picture_io/image_pyramid.h"
 #include "spectral/color_encoding.h"
 #include "spectral/error.h"
@@ -196,6 +197,8 @@ SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& p
         encoding = image.sample_type == "half" || image.sample_type == "float"
                        ? TextureEncoding::Linear
                        : TextureEncoding::Srgb;
+    // The file's primaries, when they are not Rec.709's (image_primaries.h).
+    const std::optional<ImagePrimaries> primaries = imagePrimaries(image, path);
     // Linear RGB per texel, checked.
     RgbLevel finest;
     finest.width = image.width, finest.height = image.height;
@@ -203,20 +206,30 @@ SpectrumTextureRef textureFromImage(const ImageFile& image, const std::string& p
     for (int y = 0; y < image.height; ++y) {
         for (int x = 0; x < image.width; ++x) {
             const float* px = image.at(x, y);
+            Vec3d lin;
             for (int k = 0; k < 3; ++k) {
                 const double code = px[k];
-                const double lin = encoding == TextureEncoding::Srgb
-                                       ? transferToLinear(TransferFunction::Srgb, code)
-                                       : code;
-                double rgb = lin * factor[k];
+                lin[k] = encoding == TextureEncoding::Srgb
+                             ? transferToLinear(TransferFunction::Srgb, code)
+                             : code;
+            }
+            // The file's linear RGB -> linear Rec.709, before the factor (a glTF or MTL colour,
+            // given in Rec.709).
+            if (primaries) lin = primaries->to_rec709 * lin;
+            for (int k = 0; k < 3; ++k) {
+                double rgb = lin[k] * factor[k];
                 // 8-bit sRGB 255 decodes to 1 within rounding; keep such values, reject the rest.
                 if (rgb > 1 && rgb < 1 + 1e-6) rgb = 1;
                 if (!(rgb >= 0 && rgb <= 1)) {
                     std::ostringstream s;
                     s << path << ": texel (" << x << ", " << y << ") from the top left has linear "
-                      << "RGB channel "
-                      << "RGB"[k] << " = " << rgb
-                      << ", outside [0, 1]; a reflectance texture must stay in [0, 1] (it is "
+                      << (primaries ? "Rec.709 " : "") << "RGB channel "
+                      << "RGB"[k] << " = " << rgb;
+                    if (primaries)
+                        s << " (the texel, stored as (" << px[0] << ", " << px[1] << ", " << px[2]
+                          << "), came from the file's " << primaries->description()
+                          << ", outside Rec.709's gamut)";
+                    s << ", outside [0, 1]; a reflectance texture must stay in [0, 1] (it is "
                          "not clamped)";
                     throw InputError(s.str());
                 }

@@ -3,10 +3,12 @@
 // JPEG, EXR, HDR, TIFF, ...), read through picture_io/image_file.h (the one OIIO reader), so
 // materials never see OIIO.
 //
-// Each texel's RGB (sRGB-decoded or as stored, Rec.709 primaries, times an optional RGB factor
-// such as glTF's baseColorFactor or MTL's Kd) becomes the smooth reflectance spectrum `{"rgb"}`
-// gives (spectral/rgb_to_spectrum.h, the Jakob-Hanika sigmoid), fitted once per distinct colour
-// at load time (~2 us a fit, spread over the cores) and stored as three coefficients per texel.
+// Each texel's RGB (sRGB-decoded or as stored, Rec.709 primaries -- or converted to Rec.709 when
+// the file's `chromaticities` attribute declares others, picture_io/image_primaries.h -- times an
+// optional RGB factor such as glTF's baseColorFactor or MTL's Kd) becomes the smooth reflectance
+// spectrum `{"rgb"}` gives (spectral/rgb_to_spectrum.h, the Jakob-Hanika sigmoid), fitted once per
+// distinct colour at load time (~2 us a fit, spread over the cores) and stored as three
+// coefficients per texel.
 //
 // MIP map: the linear RGB image (after decoding and the factor) is box-filtered into a pyramid
 // by picture_io/image_pyramid.h (OpenImageIO's ImageBufAlgo::resize): level k + 1 is half of
@@ -49,8 +51,9 @@ enum class TextureFilter { Trilinear, Bilinear };
 
 // A texture already loaded with the same file (unchanged on disk), encoding, factor and filter,
 // and still alive, is shared rather than read again.
-// InputError "<path>: ..." if the file cannot be read, or if a texel's linear RGB (after the
-// factor) lies outside [0, 1] (a reflectance is never clamped).
+// InputError "<path>: ..." if the file cannot be read, its chromaticities are malformed, or a
+// texel's linear Rec.709 RGB (after any conversion and the factor) lies outside [0, 1] (a
+// reflectance is never clamped; the message says when the texel came from the file's primaries).
 SpectrumTextureRef loadImageTexture(const std::string& path, TextureEncoding encoding,
                                     const std::array<double, 3>& rgb_factor = {1, 1, 1},
                                     TextureFilter filter = TextureFilter::Trilinear);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "picture_io/image_file.h"
+#include "picture_io/image_primaries.h"
 #include "scene_io/scene_spectra.h"
 #include "spectral/amount.h"
 #include "spectral/color_encoding.h"
@@ -14,19 +15,26 @@ namespace candela {
 
 using nlohmann::json;
 
-EnvironmentImage readEnvironmentImage(const std::string& path) {
+EnvironmentImage readEnvironmentImage(const std::string& path, std::string* converted_from) {
     ImageFile file = readImageFile(path);
+    const std::optional<ImagePrimaries> primaries = imagePrimaries(file, path);
+    if (converted_from) *converted_from = primaries ? primaries->description() : "";
     const bool encoded = file.sample_type == "uint8" || file.sample_type == "uint16";
     EnvironmentImage im;
     im.width = file.width, im.height = file.height;
     im.rgb.resize(static_cast<size_t>(file.width) * file.height * 3);
     const size_t n = static_cast<size_t>(file.width) * file.height;
-    for (size_t p = 0; p < n; ++p)
+    for (size_t p = 0; p < n; ++p) {
+        Vec3d rgb;
         for (int c = 0; c < 3; ++c) {
             const float v = file.rgba[p * 4 + c];
-            im.rgb[p * 3 + c] =
-                encoded ? static_cast<float>(transferToLinear(TransferFunction::Srgb, v)) : v;
+            rgb[c] = encoded ? transferToLinear(TransferFunction::Srgb, v) : v;
         }
+        // The file's linear RGB -> linear Rec.709 (image_primaries.h); negative results are left
+        // for the loader's clamp_negative rule.
+        if (primaries) rgb = primaries->to_rec709 * rgb;
+        for (int c = 0; c < 3; ++c) im.rgb[p * 3 + c] = static_cast<float>(rgb[c]);
+    }
     return im;
 }
 
@@ -104,8 +112,9 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
 
     const std::string path = ctx.resolvePath(file);
     EnvironmentImage image;
+    std::string converted_from;  // the file's primaries when its RGB was converted to Rec.709
     try {
-        image = readEnvironmentImage(path);
+        image = readEnvironmentImage(path, &converted_from);
     } catch (const InputError& e) {
         ctx.fail(file_at, e.what());
     }
@@ -124,8 +133,10 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
             std::ostringstream m;
             m << "\"" << file << "\": pixel (" << p % image.width << ", " << p / image.width
               << ") has "
-              << "RGB"[i % 3] << " = " << image.rgb[i]
-              << "; an environment map needs finite values >= 0"
+              << "RGB"[i % 3] << " = " << image.rgb[i];
+            if (!converted_from.empty())
+                m << " in linear Rec.709, converted from the file's " << converted_from;
+            m << "; an environment map needs finite values >= 0"
               << (clamp_negative ? "" : " (\"clamp_negative\": true reads negative ones as 0)");
             ctx.fail(file_at, m.str());
         }

@@ -56,6 +56,15 @@ RgbColorSpace makeRgbColorSpace(std::string name, const Chromaticity& red,
     return cs;
 }
 
+Mat3 rgbConversionMatrix(const RgbColorSpace& from, const RgbColorSpace& to, CatMethod method) {
+    const bool same_white = from.white.x == to.white.x && from.white.y == to.white.y;
+    const Mat3 adapt = same_white
+                           ? Mat3::identity()
+                           : chromaticAdaptationMatrix(xyzFromChromaticity(from.white, 1.0),
+                                                       xyzFromChromaticity(to.white, 1.0), method);
+    return to.xyz_to_rgb * adapt * from.rgb_to_xyz;
+}
+
 const RgbColorSpace& rec709() {
     static const RgbColorSpace cs =
         makeRgbColorSpace("rec709", {0.640, 0.330}, {0.300, 0.600}, {0.150, 0.060}, kWhiteD65);

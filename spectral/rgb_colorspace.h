@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "spectral/chromatic_adaptation.h"
 #include "spectral/colorimetry.h"
 #include "spectral/matrix3.h"
 
@@ -49,6 +50,14 @@ Mat3 rgbToXyzMatrix(const Chromaticity& red, const Chromaticity& green, const Ch
 RgbColorSpace makeRgbColorSpace(std::string name, const Chromaticity& red,
                                 const Chromaticity& green, const Chromaticity& blue,
                                 const Chromaticity& white);
+
+// Linear RGB of `from` -> linear RGB of `to`, seen as the same colour by an observer adapted to
+// each space's white:  to.xyz_to_rgb * A * from.rgb_to_xyz, with A the chromatic adaptation of
+// from's white to to's white (chromatic_adaptation.h; Bradford by default, as OCIO's ACES configs
+// and ICC profiles adapt), the identity when the two whites have the same xy. from's RGB
+// (1, 1, 1) maps to to's (1, 1, 1) (to rounding).
+Mat3 rgbConversionMatrix(const RgbColorSpace& from, const RgbColorSpace& to,
+                         CatMethod method = CatMethod::Bradford);
 
 // The white points used above.
 inline constexpr Chromaticity kWhiteD65{0.3127, 0.3290};

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli_harness.h"
+#include "support/exr_test_writer.h"
 
 using namespace candela::test;
 
@@ -78,4 +79,26 @@ TEST_CASE("environment light via the CLI: a small map renders, a bad one exits 2
     CHECK(missing.err.find("scene.json:6: lights[0].file") != std::string::npos);
     CHECK(missing.err.find("broken.pfm") != std::string::npos);
     CHECK(listing(bad_dir.work) == without);
+}
+
+TEST_CASE("environment light via the CLI: a malformed chromaticities attribute exits 2", "[cli]") {
+    // An OpenEXR whose chromaticities attribute holds 6 numbers instead of 8: exit 2, the scene
+    // file, line and key, the map and the attribute named, nothing written.
+    TempDir dir;
+    candela::ExrTestPart part;
+    part.width = 8, part.height = 4;
+    part.channels = {{"R", std::vector<float>(32, 1.0f)},
+                     {"G", std::vector<float>(32, 1.0f)},
+                     {"B", std::vector<float>(32, 1.0f)}};
+    part.float_attributes["chromaticities"] = {0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f};
+    candela::writeTestExr((dir.work / "six.exr").string(), {part});
+    writeScene(dir.work / "scene.json", "six.exr");
+    const std::set<std::string> before = listing(dir.work);
+    const Run bad = cli("render scene.json --quiet", dir);
+    INFO(bad.err);
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err.find("scene.json:6: lights[0].file") != std::string::npos);
+    CHECK(bad.err.find("six.exr") != std::string::npos);
+    CHECK(bad.err.find("\"chromaticities\" attribute has 6 numbers") != std::string::npos);
+    CHECK(listing(dir.work) == before);
 }

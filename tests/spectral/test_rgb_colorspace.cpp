@@ -113,3 +113,29 @@ TEST_CASE("RGB colour spaces by name - bad names and bad primaries are InputErro
     CHECK_THROWS_AS(rgbToXyzMatrix({0.1, 0.1}, {0.2, 0.2}, {0.3, 0.3}, kWhiteD65), InputError);
     CHECK_THROWS_AS(rgbToXyzMatrix({0.64, 0.33}, {0.3, 0.6}, {0.15, 0.06}, {0.3, 0.0}), InputError);
 }
+
+TEST_CASE("rgbConversionMatrix: ACEScg to Rec.709 is Bradford between the published matrices",
+          "[analytic]") {
+    // Expected: Bradford(ACES white -> D65) x AP1->XYZ (Academy S-2014-004), with Lam's Bradford
+    // matrix, worked out by scripts/chromaticities_expected.py from published matrices only. The
+    // code's ACEScg -> Rec.709 matrix, taken back to XYZ with Rec.709's matrix, must equal it.
+    const double acescg_to_xyz_d65[3][3] = {{0.6522375, 0.1282361, 0.1699822},
+                                            {0.2676722, 0.6743400, 0.0579878},
+                                            {-0.0053818, 0.0013691, 1.0930705}};
+    const Mat3 m = rgbConversionMatrix(acesAp1(), rec709());
+    checkMatrix(rec709().rgb_to_xyz * m, acescg_to_xyz_d65, 1e-6);
+    // The ACES white (1, 1, 1) is D65's (1, 1, 1).
+    const Vec3d w = m * Vec3d{{1, 1, 1}};
+    for (int c = 0; c < 3; ++c) CHECK(w[c] == Approx(1).margin(1e-12));
+}
+
+TEST_CASE("rgbConversionMatrix: BT.2020 to BT.709 matches ITU-R BT.2087", "[analytic]") {
+    // ITU-R BT.2087-0 section 2, linear BT.2020 RGB -> linear BT.709 RGB (both D65, no
+    // adaptation), to the 4 decimals published.
+    const double bt2087[3][3] = {
+        {1.6605, -0.5876, -0.0728}, {-0.1246, 1.1329, -0.0083}, {-0.0182, -0.1006, 1.1187}};
+    checkMatrix(rgbConversionMatrix(rec2020(), rec709()), bt2087, 5e-5);
+    // The same space both ways: the identity (no adaptation between equal whites).
+    const double identity[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    checkMatrix(rgbConversionMatrix(rec709(), rec709()), identity, 1e-14);
+}

@@ -1,6 +1,8 @@
 #include "support/exr_test_writer.h"
 
 #include <ImfChannelList.h>
+#include <ImfChromaticitiesAttribute.h>
+#include <ImfFloatVectorAttribute.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfMultiPartOutputFile.h>
@@ -37,6 +39,13 @@ Imf::Header headerOf(const ExrTestPart& p, int index, bool multipart,
     Imf::Header h(display_window, dataWindowOf(p));
     h.compression() = Imf::ZIP_COMPRESSION;
     for (const auto& [k, v] : p.attributes) h.insert(k, Imf::StringAttribute(v));
+    for (const auto& [k, v] : p.float_attributes) {
+        if (k == "chromaticities" && v.size() == 8)
+            h.insert(k, Imf::ChromaticitiesAttribute(Imf::Chromaticities(
+                            {v[0], v[1]}, {v[2], v[3]}, {v[4], v[5]}, {v[6], v[7]})));
+        else
+            h.insert(k, Imf::FloatVectorAttribute(v));
+    }
     for (const auto& c : p.channels)
         h.channels().insert(c.name, Imf::Channel(c.half ? Imf::HALF : Imf::FLOAT));
     if (p.tiled) h.setTileDescription(Imf::TileDescription(p.tile, p.tile, Imf::ONE_LEVEL));
