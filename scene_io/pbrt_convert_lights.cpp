@@ -151,7 +151,10 @@ json Converter::goniometric(Params& p, const PbrtStatement& st, double scale) {
 }
 
 // pbrt-v4's ImageInfiniteLight (lights.cpp, LightBase::Create "infinite" and ImageLe): an
-// equal-area square image of RGB (its colour space taken as sRGB), each pixel's radiance
+// equal-area square image of RGB (its colour space taken as sRGB; a file whose chromaticities
+// say otherwise is converted to Rec.709 by readEnvironmentImage, Bradford to D65, where pbrt-v4
+// uplifts in the file's space if it is one it knows, with that space's illuminant, and warns and
+// reads sRGB otherwise), each pixel's radiance
 // scale' x RGBIlluminantSpectrum(rgb clamped at 0), nearest lookup, direction in the light's
 // frame w_light = normalize(renderFromLight^-1 w). scale' = scale / SpectrumToPhotometric(D65),
 // so rgb (1, 1, 1) has int ybar L = scale "nits" = Candela's `radiance` in cd/m2 (pbrt_scene.h);
