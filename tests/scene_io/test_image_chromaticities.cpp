@@ -25,18 +25,14 @@
 #include "spectral/named_spectra.h"
 #include "spectral/rgb_illuminant_table.h"
 #include "support/exr_test_writer.h"
+#include "support/published_chromaticities.h"
 
 using namespace candela;
 using Catch::Contains;
 namespace fs = std::filesystem;
+using namespace candela::test;
 
 namespace {
-
-const std::vector<float> kAp1 = {0.713f, 0.293f, 0.165f,   0.830f,
-                                 0.128f, 0.044f, 0.32168f, 0.33767f};
-const std::vector<float> kBt2020 = {0.708f, 0.292f, 0.170f,  0.797f,
-                                    0.131f, 0.046f, 0.3127f, 0.3290f};
-const std::vector<float> kRec709 = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
 
 const fs::path& tmpDir() {
     static const fs::path dir = [] {
