@@ -3,20 +3,11 @@
 one-texel squares (8-bit sRGB greys 50 and 200), and checker_floor.obj, a 100 m x 100 m floor at
 y = 0 whose UVs run to 25 each way (the checkerboard repeats 25 x 25 times: 16 texels per metre).
 Standard library only: python3 make_checker_floor.py."""
-import struct
-import zlib
+import os
+import sys
 
-
-def png(path, width, height, pixel):
-    raw = b"".join(b"\x00" + bytes(c for x in range(width) for c in pixel(x, y)) for y in range(height))
-
-    def chunk(tag, data):
-        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data))
-
-    with open(path, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)))
-        f.write(chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
-
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from minimal_png import png  # noqa: E402
 
 png("checker.png", 64, 64, lambda x, y: (50,) * 3 if (x + y) % 2 == 0 else (200,) * 3)
 

@@ -3,20 +3,11 @@
 sRGB PNG, repeated 4 x 4 through UVs up to 4), a smooth sphere (normals per vertex) and a lamp,
 all in one OBJ with an MTL. Standard library only: python3 make_textured.py."""
 import math
-import struct
-import zlib
+import os
+import sys
 
-
-def png(path, width, height, pixel):
-    raw = b"".join(b"\x00" + bytes(c for x in range(width) for c in pixel(x, y)) for y in range(height))
-
-    def chunk(tag, data):
-        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data))
-
-    with open(path, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)))
-        f.write(chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
-
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from minimal_png import png  # noqa: E402
 
 def tile(x, y):
     # 2 x 2 tiles of 60 px with 4 px grout: terracotta and sand, grey grout.
