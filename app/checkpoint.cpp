@@ -13,7 +13,8 @@ namespace candela {
 namespace {
 
 constexpr const char* kMagic = "candela-checkpoint";
-constexpr int kFormatVersion = 2;  // 2: 16-bit bin counts instead of float weights
+constexpr int kFormatVersion = 3;  // 2: 16-bit bin counts instead of float weights; 3: counts
+                                   // drawn again unless the scene disperses (none stored)
 
 // 64-bit FNV-1a over 8-byte words (then the tail bytes): fast enough for gigabyte sums, and any
 // changed, missing or extra byte changes it. Streaming: the same bytes in any number of add()

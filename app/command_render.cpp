@@ -69,6 +69,7 @@ void checkRenderMemory(const LoadedScene& scene, const std::string& what, int sp
         static_cast<uint64_t>(spp) * scene.scene->wavelengthSampler().activeLanes();
     const RenderMemoryEstimate estimate =
         estimateRenderMemory(width, height, bins, samples_per_pixel,
+                             scene.scene && scene.scene->terminatesLanes(),
                              scene.scene ? triangleCount(*scene.scene) : 0, writer_bytes);
     if (const auto refusal =
             memoryRefusal(what, width, height, bins, estimate, residentBytes(), *available))

@@ -71,10 +71,12 @@ uint64_t RenderMemoryEstimate::total() const {
 }
 
 RenderMemoryEstimate estimateRenderMemory(int width, int height, int bins,
-                                          uint64_t samples_per_pixel, uint64_t triangles,
-                                          uint64_t writer_bytes) {
+                                          uint64_t samples_per_pixel, bool stores_bin_counts,
+                                          uint64_t triangles, uint64_t writer_bytes) {
     RenderMemoryEstimate e;
-    e.bytes_per_bin = sizeof(float) + CameraAccumulator::countBytesFor(samples_per_pixel);
+    e.bytes_per_bin =
+        sizeof(float) +
+        (stores_bin_counts ? CameraAccumulator::countBytesFor(samples_per_pixel) : 0);
     const uint64_t pixels = mul(static_cast<uint64_t>(width), static_cast<uint64_t>(height));
     const uint64_t bytes =
         add(mul(e.bytes_per_bin, static_cast<uint64_t>(bins)), kBytesPerPixelBesidesBins);

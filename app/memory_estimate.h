@@ -39,8 +39,8 @@ class Scene;
 
 inline constexpr uint64_t kGeometryBytesPerTriangle = 400;
 inline constexpr uint64_t kFixedOverheadBytes = 160ull << 20;  // 160 MiB
-// Bytes per pixel: per bin a float sum and a count of 1, 2 or 4 bytes (camera_accumulator.h),
-// and 60 besides: 5 double totals and the film's 5 float totals.
+// Bytes per pixel: per bin a float sum, and a count of 1, 2 or 4 bytes only where the scene
+// disperses (camera_accumulator.h), and 60 besides: 5 double totals and the film's 5 float totals.
 inline constexpr uint64_t kBytesPerPixelBesidesBins = 60;
 
 struct RenderMemoryEstimate {
@@ -52,11 +52,12 @@ struct RenderMemoryEstimate {
     uint64_t total() const;
 };
 
-// samples_per_pixel: spp x wavelength lanes (sets the width of the bins' counts). Products
-// saturate at UINT64_MAX instead of wrapping.
+// samples_per_pixel: spp x wavelength lanes (sets the width of the bins' counts, if
+// stores_bin_counts: CameraAccumulator::forScene keeps them for scenes that terminate lanes).
+// Products saturate at UINT64_MAX instead of wrapping.
 RenderMemoryEstimate estimateRenderMemory(int width, int height, int bins,
-                                          uint64_t samples_per_pixel, uint64_t triangles,
-                                          uint64_t writer_bytes);
+                                          uint64_t samples_per_pixel, bool stores_bin_counts,
+                                          uint64_t triangles, uint64_t writer_bytes);
 
 // Triangles of the scene's meshes and rectangles (spheres and disks are analytic: none).
 uint64_t triangleCount(const Scene& scene);

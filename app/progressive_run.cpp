@@ -140,10 +140,10 @@ ProgressiveResult runProgressive(const LoadedScene& s, const RunOverrides& run,
     if (with_camera) {
         const CameraSpec& c = *s.camera;
         camera.emplace(c.from, c.to, c.up, c.fov_deg, c.width, c.height);
-        image.emplace(c.width, c.height,
-                      SpectralBinning(s.spectral.min_nm, s.spectral.max_nm,
-                                      s.outputs.spectral_bin_nm),
-                      static_cast<uint64_t>(spp) * s.scene->wavelengthSampler().activeLanes());
+        image.emplace(CameraAccumulator::forScene(
+            c.width, c.height,
+            SpectralBinning(s.spectral.min_nm, s.spectral.max_nm, s.outputs.spectral_bin_nm),
+            *s.scene, path.sampler, seed, spp));
     }
     std::optional<SensorAccumulator> sensors;
     if (with_sensors && !s.sensors.empty()) {

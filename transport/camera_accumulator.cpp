@@ -1,5 +1,8 @@
 #include "transport/camera_accumulator.h"
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cstring>
 #include <limits>
@@ -50,6 +53,16 @@ void copyIn(const char*& in, T* to, size_t n) {
     in += n * sizeof(T);
 }
 
+// Adds a pass's sums whose counts are drawn again at the end.
+void addSumsOnly(float* sum, const std::vector<int>& touched, double* pass_sum,
+                 uint32_t* pass_count) {
+    for (int b : touched) {
+        sum[b] = static_cast<float>(sum[b] + pass_sum[b]);
+        pass_sum[b] = 0;
+        pass_count[b] = 0;
+    }
+}
+
 // Adds a pass's counts into counts of type Count (the widest saturates, see the header).
 template <typename Count>
 void addCounts(float* sum, uint8_t* count_bytes, const std::vector<int>& touched, double* pass_sum,
@@ -74,19 +87,39 @@ int CameraAccumulator::countBytesFor(uint64_t samples_per_pixel) {
 }
 
 CameraAccumulator::CameraAccumulator(int width, int height, const SpectralBinning& binning,
-                                     uint64_t samples_per_pixel)
+                                     int count_bytes, std::optional<CameraWavelengths> recount)
     : width_(width),
       height_(height),
       binning_(binning),
       bins_(binning.count()),
-      count_bytes_(countBytesFor(samples_per_pixel)),
+      count_bytes_(count_bytes),
       totals_(static_cast<size_t>(width) * height * Film::kTotals, 0.0),
       bin_sum_(static_cast<size_t>(width) * height * bins_, 0.0f),
-      bin_count_(static_cast<size_t>(width) * height * bins_ * count_bytes_, 0) {
+      bin_count_(static_cast<size_t>(width) * height * bins_ * count_bytes_, 0),
+      recount_(std::move(recount)) {
     for (int y = 0; y < height; y += kTileSize)
         for (int x = 0; x < width; x += kTileSize)
             tiles_.push_back(
                 {x, y, std::min(width, x + kTileSize), std::min(height, y + kTileSize)});
+}
+
+CameraAccumulator::CameraAccumulator(int width, int height, const SpectralBinning& binning,
+                                     uint64_t samples_per_pixel)
+    : CameraAccumulator(width, height, binning, countBytesFor(samples_per_pixel), std::nullopt) {}
+
+CameraAccumulator::CameraAccumulator(int width, int height, const SpectralBinning& binning,
+                                     const CameraWavelengths& wavelengths)
+    : CameraAccumulator(width, height, binning, 0, wavelengths) {}
+
+CameraAccumulator CameraAccumulator::forScene(int width, int height, const SpectralBinning& binning,
+                                              const Scene& scene, SamplerKind kind, uint64_t seed,
+                                              int spp) {
+    if (scene.terminatesLanes())
+        return CameraAccumulator(
+            width, height, binning,
+            static_cast<uint64_t>(spp) * scene.wavelengthSampler().activeLanes());
+    return CameraAccumulator(width, height, binning,
+                             CameraWavelengths(scene.wavelengthSampler(), kind, seed, spp));
 }
 
 size_t CameraAccumulator::packedBytes(const std::vector<int>& tile_ids) const {
@@ -132,6 +165,7 @@ void CameraAccumulator::unpack(const std::vector<int>& tile_ids, const std::vect
 void CameraAccumulator::addBins(int x, int y, const std::vector<int>& touched, double* pass_sum,
                                 uint32_t* pass_count) {
     float* sum = &bin_sum_[index(x, y) * bins_];
+    if (count_bytes_ == 0) return addSumsOnly(sum, touched, pass_sum, pass_count);
     uint8_t* count = &bin_count_[index(x, y) * bins_ * count_bytes_];
     if (count_bytes_ == 1)
         addCounts<uint8_t>(sum, count, touched, pass_sum, pass_count);
@@ -147,6 +181,22 @@ Film CameraAccumulator::finish(int spp) && {
     for (size_t i = 0; i < totals.size(); ++i)
         totals[i] = spp > 0 ? static_cast<float>(totals_[i] / spp) : 0.0f;
     std::vector<double>().swap(totals_);
+    if (recount_) {
+        // Rows in parallel: drawing a pixel's wavelengths again costs about a tenth of a
+        // microsecond a sample, next to microseconds for its path.
+        tbb::enumerable_thread_specific<std::vector<uint32_t>> counts(
+            std::vector<uint32_t>(bins_, 0));
+        tbb::parallel_for(0, height_, [&](int y) {
+            std::vector<uint32_t>& c = counts.local();
+            for (int x = 0; x < width_; ++x) {
+                std::fill(c.begin(), c.end(), 0u);
+                const size_t p = index(x, y);
+                recount_->addBinCounts(p, std::max(0, spp), binning_, c.data());
+                binMeansInPlace(&bin_sum_[p * bins_], c.data(), bins_);
+            }
+        });
+        return Film(width_, height_, binning_, std::move(totals), std::move(bin_sum_));
+    }
     for (size_t p = 0; p < pixels; ++p) {
         float* sum = &bin_sum_[p * bins_];
         const uint8_t* count = &bin_count_[p * bins_ * count_bytes_];

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <memory>
 #include <numeric>
+#include <stdexcept>
 #include <vector>
 
 namespace candela {
@@ -44,7 +45,11 @@ RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera
     const int bins = sums.binning().count();
     // Camera rays' footprints for texture filtering: one pixel wide at every distance.
     const RayCone pixel_cone{0.0, camera.pixelSpreadAngle_rad()};
-    const double lane_step = laneStepFor(spp, scene.wavelengthSampler().activeLanes());
+    const CameraWavelengths wavelengths(scene.wavelengthSampler(), path_settings.sampler, seed,
+                                        spp);
+    // Bin counts drawn again at the end must be drawn as here.
+    if (sums.recountedFrom() && !sums.recountedFrom()->sameDraws(wavelengths))
+        throw std::logic_error("renderCameraPass: the camera sums recount other wavelengths");
     tbb::parallel_for(size_t(0), tile_ids.size(), [&](size_t k) {
         const ImageTile& tile = sums.tiles()[tile_ids[k]];
         const uint64_t rays_before = PathTracer::raysTracedOnThisThread();
@@ -58,10 +63,8 @@ RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera
                 double* totals = sums.totals(x, y);
                 const uint64_t pixel_index = static_cast<uint64_t>(y) * w + x;
                 for (int s = sample_begin; s < sample_end; ++s) {
-                    Sampler sampler(path_settings.sampler, seed, pixel_index,
-                                    static_cast<uint64_t>(s));
-                    SampledWavelengths wl =
-                        scene.wavelengthSampler().sample(sampler.wavelengthU(), lane_step);
+                    Sampler sampler = wavelengths.sampler(pixel_index, s);
+                    SampledWavelengths wl = wavelengths.draw(sampler);
                     const Sample2D u = sampler.get2D();
                     const SampledSpectrum L = tracer.radiance(
                         camera.generateRay(x + u.u, y + u.v), wl, sampler, pixel_cone);
@@ -90,8 +93,9 @@ RenderStats renderCameraPass(const Scene& scene, const PerspectiveCamera& camera
 RenderStats renderCamera(const Scene& scene, const PerspectiveCamera& camera,
                          const PathSettings& path, int spp, uint64_t seed, int threads, Film& film,
                          const ProgressCallback& progress) {
-    CameraAccumulator sums(camera.width(), camera.height(), film.binning(),
-                           static_cast<uint64_t>(spp) * scene.wavelengthSampler().activeLanes());
+    CameraAccumulator sums = CameraAccumulator::forScene(camera.width(), camera.height(),
+                                                         film.binning(), scene, path.sampler, seed,
+                                                         spp);
     const RenderStats stats = renderCameraPass(scene, camera, path, spp, seed, threads, 0, spp,
                                                allTiles(sums), sums, progress);
     film = std::move(sums).finish(spp);

@@ -16,6 +16,7 @@ unsigned Scene::addShape(std::unique_ptr<Shape> shape, const Material* material,
     ShapeEntry e;
     e.material = material;
     if (material && material->passesShadowRays()) has_panes_ = true;
+    if (material && (material->flags() & kBsdfDispersive)) terminates_lanes_ = true;
     if (emission) {
         auto light =
             std::make_unique<AreaLight>(*shape, emission->radiance_W_m2_sr_nm, emission->two_sided,

@@ -53,6 +53,9 @@ class Scene {
     const WavelengthSampler& wavelengthSampler() const { return sampler_; }
     // True if some shape's material lets shadow rays through (thin_dielectric panes).
     bool hasPanes() const { return has_panes_; }
+    // True if some shape's material disperses (kBsdfDispersive): paths through it go on with
+    // their hero wavelength alone, terminating the other lanes.
+    bool terminatesLanes() const { return terminates_lanes_; }
     const SpectralSettings& spectral() const { return spectral_; }
 
   private:
@@ -65,6 +68,7 @@ class Scene {
     std::vector<const DomeLight*> domes_;
     std::vector<const EnvironmentLight*> environments_;
     bool has_panes_ = false;
+    bool terminates_lanes_ = false;
 };
 
 }  // namespace candela

@@ -14,27 +14,34 @@ using namespace candela::test;
 using Catch::Matchers::Contains;
 
 TEST_CASE("the render memory estimate is pixels + geometry + writer + fixed, by hand", "[app]") {
-    // 1920 * 1080 = 2,073,600 pixels. 16 spp x 4 lanes = 64 samples: one-byte counts, so
-    // 5 bytes * 470 bins + 60 = 2,410 bytes: 2,073,600 * 2,410 = 4,997,376,000 bytes.
-    const RenderMemoryEstimate e = estimateRenderMemory(1920, 1080, 470, 64, 1000, 12345);
-    CHECK(e.pixels_bytes == 4997376000ull);
+    // 1920 * 1080 = 2,073,600 pixels. Counts drawn again (no dispersion): 4 bytes * 470 bins
+    // + 60 = 1,940 bytes: 2,073,600 * 1,940 = 4,022,784,000 bytes.
+    const RenderMemoryEstimate e = estimateRenderMemory(1920, 1080, 470, 64, false, 1000, 12345);
+    CHECK(e.pixels_bytes == 4022784000ull);
     CHECK(e.geometry_bytes == 1000 * 400ull);      // 400 bytes per triangle
     CHECK(e.fixed_bytes == 160ull * 1024 * 1024);  // 167,772,160
     CHECK(e.writer_bytes == 12345);
-    // 4,997,376,000 + 400,000 + 167,772,160 + 12,345
-    CHECK(e.total() == 5165560505ull);
-    // 10 nm bins: 5 * 47 + 60 = 295 bytes: 2,073,600 * 295 = 611,712,000 bytes of pixels.
-    CHECK(estimateRenderMemory(1920, 1080, 47, 64, 0, 0).pixels_bytes == 611712000ull);
-    // The counts widen with the samples a pixel holds: 255 fit in a byte, 256 need two, 65536
-    // four. One pixel, 10 bins: 10 * (4 + c) + 60 bytes.
-    CHECK(estimateRenderMemory(1, 1, 10, 255, 0, 0).pixels_bytes == 110);
-    CHECK(estimateRenderMemory(1, 1, 10, 256, 0, 0).pixels_bytes == 120);
-    CHECK(estimateRenderMemory(1, 1, 10, 65535, 0, 0).pixels_bytes == 120);
-    CHECK(estimateRenderMemory(1, 1, 10, 65536, 0, 0).pixels_bytes == 140);
+    // 4,022,784,000 + 400,000 + 167,772,160 + 12,345
+    CHECK(e.total() == 4190968505ull);
+    // Stored counts (a dispersive scene): 16 spp x 4 lanes = 64 samples, one-byte counts, so
+    // 5 bytes * 470 bins + 60 = 2,410 bytes: 2,073,600 * 2,410 = 4,997,376,000 bytes.
+    CHECK(estimateRenderMemory(1920, 1080, 470, 64, true, 0, 0).pixels_bytes == 4997376000ull);
+    // 10 nm bins: 4 * 47 + 60 = 248 bytes: 2,073,600 * 248 = 514,252,800 bytes of pixels;
+    // with counts 5 * 47 + 60 = 295 bytes: 611,712,000.
+    CHECK(estimateRenderMemory(1920, 1080, 47, 64, false, 0, 0).pixels_bytes == 514252800ull);
+    CHECK(estimateRenderMemory(1920, 1080, 47, 64, true, 0, 0).pixels_bytes == 611712000ull);
+    // Stored counts widen with the samples a pixel holds: 255 fit in a byte, 256 need two, 65536
+    // four. One pixel, 10 bins: 10 * (4 + c) + 60 bytes; drawn again, 10 * 4 + 60 at any spp.
+    CHECK(estimateRenderMemory(1, 1, 10, 255, true, 0, 0).pixels_bytes == 110);
+    CHECK(estimateRenderMemory(1, 1, 10, 256, true, 0, 0).pixels_bytes == 120);
+    CHECK(estimateRenderMemory(1, 1, 10, 65535, true, 0, 0).pixels_bytes == 120);
+    CHECK(estimateRenderMemory(1, 1, 10, 65536, true, 0, 0).pixels_bytes == 140);
+    CHECK(estimateRenderMemory(1, 1, 10, 65536, false, 0, 0).pixels_bytes == 100);
 }
 
 TEST_CASE("the render memory estimate saturates instead of wrapping", "[app]") {
-    const RenderMemoryEstimate e = estimateRenderMemory(65536, 65536, INT_MAX, ~0ull, ~0ull, ~0ull);
+    const RenderMemoryEstimate e =
+        estimateRenderMemory(65536, 65536, INT_MAX, ~0ull, true, ~0ull, ~0ull);
     CHECK(e.pixels_bytes == ~0ull);
     CHECK(e.total() == ~0ull);
 }
@@ -64,7 +71,7 @@ TEST_CASE("cgroup headroom is limit minus usage, none without a limit", "[app]")
 }
 
 TEST_CASE("the refusal compares what is still to come with what is available", "[app]") {
-    const RenderMemoryEstimate e = estimateRenderMemory(1920, 1080, 470, 64, 0, 0);  // 5.17 GB
+    const RenderMemoryEstimate e = estimateRenderMemory(1920, 1080, 470, 64, true, 0, 0);  // 5.17 GB
     const AvailableMemory three_GB{3000000000ull, "MemAvailable in /proc/meminfo"};
     const auto m = memoryRefusal("scene.json", 1920, 1080, 470, e, 0, three_GB);
     REQUIRE(m.has_value());
@@ -78,7 +85,7 @@ TEST_CASE("the refusal compares what is still to come with what is available", "
 
     // What the process already holds (the loaded scene, its BVH) is part of the estimate and no
     // longer in MemAvailable. With 10 million triangles (4 GB) the estimate is 9.17 GB:
-    const RenderMemoryEstimate big = estimateRenderMemory(1920, 1080, 470, 64, 10000000, 0);
+    const RenderMemoryEstimate big = estimateRenderMemory(1920, 1080, 470, 64, true, 10000000, 0);
     REQUIRE(big.total() == 4997376000ull + 4000000000ull + 167772160ull);
     const AvailableMemory eight_and_a_half_GB{8500000000ull, "MemAvailable in /proc/meminfo"};
     CHECK(memoryRefusal("s", 1920, 1080, 470, big, 0, eight_and_a_half_GB).has_value());
@@ -94,7 +101,8 @@ TEST_CASE("render refuses a camera too large for the machine: exit 2, nothing wr
     TempDir dir;
     std::ifstream in(fixture("tiny.json"));
     nlohmann::json scene = nlohmann::json::parse(in);
-    // 65536 x 65536 (the largest the loader takes) at 1 nm, 4 spp: 4.3e9 pixels x 2,410 bytes = 10.4 TB.
+    // 65536 x 65536 (the largest the loader takes) at 1 nm, 4 spp, no dispersion (counts drawn
+    // again): 4.3e9 pixels x (4 x 470 + 60 = 1,940 bytes) = 8.33 TB.
     scene["camera"]["width"] = 65536;
     scene["camera"]["height"] = 65536;
     scene["outputs"]["spectral_bin_nm"] = 1;
@@ -106,8 +114,8 @@ TEST_CASE("render refuses a camera too large for the machine: exit 2, nothing wr
     CHECK(r.exit_code == 2);
     CHECK(lineCount(r.err) == 1);
     CHECK_THAT(r.err, Contains("tiny.json"));
-    CHECK_THAT(r.err, Contains("10.4 TB"));
-    CHECK_THAT(r.err, Contains("65536x65536 pixels x (5 x 470 bins + 60) bytes"));
+    CHECK_THAT(r.err, Contains("8.33 TB"));
+    CHECK_THAT(r.err, Contains("65536x65536 pixels x (4 x 470 bins + 60) bytes"));
     CHECK_THAT(r.err, Contains("is available"));
     CHECK_THAT(r.err, Contains("outputs.spectral_bin_nm"));
     CHECK(r.out.empty());
