@@ -24,9 +24,12 @@ find_package(CLI11 REQUIRED)
 find_package(Catch2 2 REQUIRED)
 # Debian's CMake package file for OpenColorIO is broken; pkg-config is not.
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
-# OpenImageIO (PNG writing, image reading): Debian's CMake package file for it lists
-# the programs of openimageio-tools as imported targets and fails without them; pkg-config works.
+# OpenImageIO (image reading, MIP resizing; only in the dlopen'ed oiio_module/, see
+# picture_io/oiio_module.h): Debian's CMake package file for it lists the programs of
+# openimageio-tools as imported targets and fails without them; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# libpng writes the PNG pictures (picture_io/png_writer.cpp).
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 # Assimp (mesh files, scene_io/mesh_file.cpp only): Debian 12's CMake config names a draco::draco
 # target it does not define; pkg-config works.
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
@@ -43,6 +46,7 @@ add_subdirectory(spectral)
 add_subdirectory(geometry)
 add_subdirectory(materials)
 add_subdirectory(transport)
+add_subdirectory(oiio_module)
 add_subdirectory(picture_io)
 add_subdirectory(scene_io)
 add_subdirectory(validation)

@@ -1,9 +1,8 @@
-// 8-bit RGB PNG output through OpenImageIO (libpng underneath; ISO/IEC 15948). Values are
+// 8-bit RGB PNG output through libpng (ISO/IEC 15948). Values are
 // written as they are: the caller has already encoded them for the display (OCIO). Pictures for
-// an sRGB display are tagged so: OIIO writes the PNG sRGB chunk (rendering intent 3, absolute
-// colorimetric) with the gAMA (1/2.2) and cHRM (Rec. 709 primaries, D65) chunks the PNG
-// specification recommends beside it for decoders that ignore sRGB, and "oiio:ColorSpace" =
-// "sRGB" as text. Written atomically (atomic_file.h): to a temporary in the target's folder,
+// an sRGB display are tagged so: the PNG sRGB chunk (rendering intent 3, absolute colorimetric)
+// with the gAMA (1/2.2) and cHRM (Rec. 709 primaries, D65) chunks the PNG specification
+// recommends beside it for decoders that ignore sRGB. Written atomically (atomic_file.h): to a temporary in the target's folder,
 // then renamed.
 #pragma once
 

@@ -8,7 +8,7 @@ packages=(
   libembree-dev libopenexr-dev libopencolorio-dev opencolorio-tools openexr
   catch2 libtbb-dev nlohmann-json3-dev libcli11-dev
   colord-data libbenchmark-dev
-  libopenimageio-dev libfreetype-dev fonts-dejavu-core
+  libopenimageio-dev libpng-dev libfreetype-dev fonts-dejavu-core
   openimageio-tools  # oiiotool, for the README's examples of tagged images (not the build)
   libassimp-dev  # scene_io: meshes (PLY, glTF 2.0, OBJ with MTL, ...)
   libopenmpi-dev openmpi-bin  # renders spread over ranks (app/mpi_*, SPEC.md section 8)

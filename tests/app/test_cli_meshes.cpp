@@ -2,6 +2,7 @@
 // and a textured OBJ + MTL renders; every bad mesh or texture input exits 2 with one message
 // naming the file, the key and the line, and writes nothing.
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -124,4 +125,37 @@ TEST_CASE("render bad mesh input: exit 2, file, key and line, nothing written", 
                                                {"material", "grey"}})}));
         expectBad(dir, {"scene.json:", "shapes[0].uv", "multiple of 2"});
     }
+}
+
+TEST_CASE("OpenImageIO is loaded only for image files: scenes without them never need it",
+          "[io]") {
+    // picture_io/oiio_module.h: the module is dlopen'ed on the first image read. Pointed at a
+    // file that does not exist, a scene without images still renders (PNG through libpng), and
+    // one with a texture fails with one message naming the module, writing nothing.
+    const std::string missing = "/nonexistent/libcandela_oiio.so";
+    ::setenv("CANDELA_OIIO_MODULE", missing.c_str(), 1);
+    {
+        TempDir dir;
+        writeMeshScene(dir,
+                       json::array({mesh({{"file", "square_binary.ply"}, {"material", "grey"}})}));
+        const Run r = cli("render scene.json --quiet", dir);
+        INFO("stderr: " << r.err);
+        CHECK(r.exit_code == 0);
+        CHECK(fs::exists(dir.work / "out.png"));
+    }
+    {
+        TempDir dir;
+        writeMeshScene(dir, json::array({mesh({{"file", "quad.gltf"}, {"material", "tex"}})}),
+                       {{"tex",
+                         {{"type", "diffuse"},
+                          {"albedo", {{"texture", "texels2x2.png"}, {"encoding", "sRGB"}}}}}});
+        const std::set<std::string> before = listing(dir.work);
+        const Run r = cli("render scene.json --quiet", dir);
+        INFO("stderr: " << r.err);
+        CHECK(r.exit_code != 0);
+        CHECK(lineCount(r.err) == 1);
+        CHECK_THAT(r.err, Contains(missing) && Contains("OpenImageIO module"));
+        CHECK(listing(dir.work) == before);
+    }
+    ::unsetenv("CANDELA_OIIO_MODULE");
 }

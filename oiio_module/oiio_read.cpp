@@ -1,0 +1,119 @@
+// The module's image reader (picture_io/image_file.h says what it reads and how).
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "oiio_module/oiio_entries.h"
+
+namespace candela {
+namespace {
+
+// Errors here are messages for the caller (picture_io/image_file.cpp throws them as InputError).
+struct ReadError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+int channelNamed(const OIIO::ImageSpec& spec, const char* name) {
+    const auto& names = spec.channelnames;
+    const auto it = std::find(names.begin(), names.end(), name);
+    return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
+    // Colour as stored beside an alpha channel (PNG, TIFF), not premultiplied by OIIO.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    std::unique_ptr<OIIO::ImageInput> in;
+    if (!proxy) {
+        in = OIIO::ImageInput::open(path, &config);
+    } else {
+        // From memory: the reader chosen by the name's extension, told to read from the proxy.
+        in = OIIO::ImageInput::create(path, false, &config, proxy);
+        OIIO::ImageSpec spec;
+        if (in &&
+            !(in->supports("ioproxy") && in->set_ioproxy(proxy) && in->open(path, spec, config)))
+            throw ReadError(path +
+                            ": not an image OpenImageIO can read from memory: " + in->geterror());
+    }
+    if (!in) throw ReadError(path + ": not an image OpenImageIO can read: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.deep) throw ReadError(path + ": deep images are not supported");
+    if (spec.depth > 1) throw ReadError(path + ": volume images are not supported");
+
+    ImageFile img;
+    img.width = spec.width, img.height = spec.height;
+    img.format = in->format_name();
+    img.sample_type = spec.format.c_str();
+    img.color_space = spec.get_string_attribute("oiio:ColorSpace");
+    img.channel_names = spec.channelnames;
+    for (const OIIO::ParamValue& p : spec.extra_attribs)
+        img.attributes[p.name().string()] = p.get_string();
+    if (const OIIO::ParamValue* c = spec.find_attribute("chromaticities")) {
+        // Any count and numeric type, so a malformed attribute reaches the check that names it.
+        std::vector<double>& values = img.chromaticities.emplace();
+        const OIIO::TypeDesc t = c->type();
+        const bool numeric =
+            t.basetype != OIIO::TypeDesc::STRING && t.basetype != OIIO::TypeDesc::PTR &&
+            t.basetype != OIIO::TypeDesc::UNKNOWN && t.basetype != OIIO::TypeDesc::NONE;
+        if (numeric) {
+            const int count = static_cast<int>(t.basevalues()) * c->nvalues();
+            for (int i = 0; i < count; ++i) values.push_back(c->get_float_indexed(i));
+        }
+    }
+
+    // Which file channel feeds R, G, B and A (-1: alpha absent, 1).
+    const int n = spec.nchannels;
+    const int alpha = spec.alpha_channel >= 0 ? spec.alpha_channel : channelNamed(spec, "A");
+    int r = channelNamed(spec, "R"), g = channelNamed(spec, "G"), b = channelNamed(spec, "B");
+    if (r < 0 || g < 0 || b < 0) {
+        const int colour_channels = n - (alpha >= 0 ? 1 : 0);
+        const int y = channelNamed(spec, "Y");
+        if (y >= 0)
+            r = g = b = y;
+        else if (colour_channels == 1)
+            r = g = b = (alpha == 0 ? 1 : 0);
+        else
+            throw ReadError(path + ": no R, G, B (or single grey) channels; the file has " +
+                            joined(spec.channelnames));
+    }
+
+    std::vector<float> file_pixels(static_cast<std::size_t>(img.width) * img.height * n);
+    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, file_pixels.data()))
+        throw ReadError(path + ": cannot read the pixels: " + in->geterror());
+    in->close();
+    img.rgba.resize(static_cast<std::size_t>(img.width) * img.height * 4);
+    for (std::size_t p = 0; p < static_cast<std::size_t>(img.width) * img.height; ++p) {
+        const float* src = &file_pixels[p * n];
+        float* dst = &img.rgba[p * 4];
+        dst[0] = src[r], dst[1] = src[g], dst[2] = src[b];
+        dst[3] = alpha >= 0 ? src[alpha] : 1.0f;
+    }
+    return img;
+}
+
+}  // namespace
+
+std::string oiioReadImage(const std::string& path, const std::vector<unsigned char>* bytes,
+                          ImageFile* out) {
+    try {
+        if (!bytes) {
+            *out = readImage(path, nullptr);
+        } else {
+            OIIO::Filesystem::IOMemReader reader(bytes->data(), bytes->size());
+            *out = readImage(path, &reader);
+        }
+        return "";
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+}  // namespace candela
