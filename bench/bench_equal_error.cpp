@@ -6,24 +6,45 @@
 // pixel that sees the emitter, i.e. reference luminance above half the maximum). Time to reach
 // an error e goes as wall x error^2, so wall x error^2 (s) is the figure of merit; the time to
 // reach pbrt-v4's 64-spp error is interpolated on the measured error(spp) (log-log).
-// pbrt-v4's figures are those measured on the same scene on this machine when the issue was
-// filed (issue 9): zsobol (its default) 33 s at error 0.030 over all pixels (0.043 away from the
-// edge); independent 20 s at 0.085 (0.063).
+//
+// Without --pbrt, pbrt-v4's figures are those quoted in issue 9 (measured on the same scene when
+// the issue was filed, by its author's error measure): zsobol (its default) 33 s at error 0.030
+// over all pixels (0.043 away from the edge); independent 20 s at 0.085 (0.063).
+//
+// With --pbrt PATH (a pbrt-v4 binary; built privately for comparisons, never in CI), the same run
+// also renders the twin scene bench/scenes/cornell_pbrt.pbrt (--pbrt-scene to change) with
+// pbrt-v4: zsobol and independent at --pbrt-spp (64) and its own reference with zsobol (its
+// default) at --reference-spp, cached like ours. pbrt runs with --nthreads equal to --threads; its
+// time is its render loop's, as pbrt records it in the EXR (renderTimeSeconds; its process wall
+// clock, which adds start-up, parsing, BVH build and writing the EXR, is printed beside it), as
+// ours is the render call's. Its RGB OpenEXR (linear
+// sRGB primaries from the cie1931 sensor) is read through OpenImageIO and turned into luminance
+// Y = 0.2126 R + 0.7152 G + 0.0722 B, and the same error function and mask rule are applied
+// against pbrt's own reference. Candela's target error is then pbrt zsobol's measured one. With
+// --repeat N the timed renders (both renderers, interleaved) run N times and each round prints
+// its ratios, so the spread from the shared machine shows.
 //
 //   build/bench/bench_equal_error [--reference-spp 2048] [--threads 2] [--spp 16,32,64,128]
+//       [--pbrt /path/to/pbrt [--pbrt-scene bench/scenes/cornell_pbrt.pbrt] [--pbrt-spp 64]]
+//       [--repeat 1]
 //
-// The reference is cached next to the binary (cornell_reference_<spp>.lum) and reused.
+// The references are cached next to the binary (bench_equal_error_cornell_reference_<spp>.lum
+// and bench_equal_error_pbrt_cornell_reference_<spp>.lum) and reused; pbrt's scratch files (the
+// sampler wrapper scenes, EXRs and logs) go beside them.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/scene_run.h"
+#include "picture_io/image_file.h"
 #include "scene_io/scene_loader.h"
 #include "transport/renderer.h"
 
@@ -86,15 +107,108 @@ double relativeRmse(const std::vector<float>& im, const std::vector<float>& ref,
     return std::sqrt(se / n) / (sum_ref / n);
 }
 
+// One pbrt-v4 render of `scene` with sampler `sampler_name` at `spp`: a wrapper scene next to
+// `scratch_stem` sets the sampler and includes the twin, pbrt writes <scratch_stem>.exr and its
+// console output to <scratch_stem>.log. seconds = pbrt's render loop (the renderTimeSeconds it
+// writes into the EXR), wall_seconds = the whole process.
+struct PbrtImage {
+    std::vector<float> luminance;
+    double seconds = 0, wall_seconds = 0;
+};
+
+PbrtImage renderPbrt(const std::string& pbrt, const std::string& scene,
+                     const std::string& sampler_name, int spp, int threads,
+                     const std::string& scratch_stem) {
+    namespace fs = std::filesystem;
+    const std::string wrapper = scratch_stem + ".pbrt", exr = scratch_stem + ".exr",
+                      log = scratch_stem + ".log";
+    std::ofstream(wrapper) << "Sampler \"" << sampler_name << "\"\nInclude \""
+                           << fs::absolute(scene).string() << "\"\n";
+    fs::remove(exr);
+    const std::string cmd = "\"" + pbrt + "\" --nthreads " + std::to_string(threads) +
+                            " --spp " + std::to_string(spp) + " --outfile \"" + exr + "\" \"" +
+                            wrapper + "\" > \"" + log + "\" 2>&1";
+    const auto t0 = Clock::now();
+    const int rc = std::system(cmd.c_str());
+    PbrtImage im;
+    im.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (rc != 0) {
+        std::fprintf(stderr, "pbrt failed (%d): %s\nsee %s\n", rc, cmd.c_str(), log.c_str());
+        std::exit(1);
+    }
+    const ImageFile f = readImageFile(exr);
+    // pbrt stores its render loop's time in the EXR; else its progress bar's final "(12.3s)".
+    im.seconds = im.wall_seconds;
+    if (auto it = f.attributes.find("renderTimeSeconds"); it != f.attributes.end()) {
+        im.seconds = std::stod(it->second);
+    } else {
+        std::stringstream text;
+        text << std::ifstream(log).rdbuf();
+        const std::string out = text.str();
+        const std::regex finish("Rendering: \\[[+ ]*\\] +\\(([0-9.]+)s\\)");
+        for (std::sregex_iterator it(out.begin(), out.end(), finish), end; it != end; ++it)
+            im.seconds = std::stod((*it)[1].str());
+    }
+    if (f.width != kSide || f.height != kSide) {
+        std::fprintf(stderr, "%s: %d x %d, expected %d x %d\n", exr.c_str(), f.width, f.height,
+                     kSide, kSide);
+        std::exit(1);
+    }
+    for (int y = 0; y < kSide; ++y)
+        for (int x = 0; x < kSide; ++x) {
+            const float* c = f.at(x, y);  // linear Rec.709 / sRGB primaries
+            im.luminance.push_back(0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2]);
+        }
+    return im;
+}
+
+// A cached luminance reference: read `path` if it holds kSide^2 floats, else make and store it.
+template <class Make>
+std::vector<float> cachedReference(const std::string& path, Make make) {
+    std::vector<float> ref(kSide * kSide);
+    if (std::ifstream in(path, std::ios::binary);
+        in && in.read(reinterpret_cast<char*>(ref.data()), ref.size() * sizeof(float))) {
+        std::printf("reference: %s (cached)\n", path.c_str());
+        return ref;
+    }
+    ref = make();
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(ref.data()), ref.size() * sizeof(float));
+    return ref;
+}
+
+// Least-squares line log err = a + b log spp through the measured points.
+struct PowerLaw {
+    double a = 0, b = 0;
+    double sppAt(double err) const { return std::exp((std::log(err) - a) / b); }
+};
+PowerLaw fitPowerLaw(const std::vector<double>& log_spp, const std::vector<double>& log_err) {
+    const size_t n = log_spp.size();
+    double mx = 0, my = 0;
+    for (size_t i = 0; i < n; ++i) mx += log_spp[i] / n, my += log_err[i] / n;
+    double sxy = 0, sxx = 0;
+    for (size_t i = 0; i < n; ++i)
+        sxy += (log_spp[i] - mx) * (log_err[i] - my), sxx += (log_spp[i] - mx) * (log_spp[i] - mx);
+    PowerLaw p;
+    p.b = sxy / sxx;
+    p.a = my - p.b * mx;
+    return p;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    int reference_spp = 2048, threads = 2;
+    int reference_spp = 2048, threads = 2, pbrt_spp = 64, repeats = 1;
     std::vector<int> spps = {16, 32, 64, 128};
+    std::string pbrt, pbrt_scene = CANDELA_BENCH_DIR "/scenes/cornell_pbrt.pbrt";
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string a = argv[i], v = argv[i + 1];
         if (a == "--reference-spp") reference_spp = std::atoi(v.c_str());
         if (a == "--threads") threads = std::atoi(v.c_str());
+        if (a == "--pbrt") pbrt = v;
+        if (a == "--pbrt-scene") pbrt_scene = v;
+        if (a == "--pbrt-spp") pbrt_spp = std::atoi(v.c_str());
+        if (a == "--repeat") repeats = std::max(1, std::atoi(v.c_str()));
         if (a == "--spp") {
             spps.clear();
             std::stringstream ss(v);
@@ -102,58 +216,98 @@ int main(int argc, char** argv) {
         }
     }
     const LoadedScene s = loadScene(CANDELA_DATA_DIR "/scenes/cornell.json");
+    const std::string stem = argv[0];
 
-    const std::string cache = std::string(argv[0]) + "_cornell_reference_" +
-                              std::to_string(reference_spp) + ".lum";
-    std::vector<float> ref(kSide * kSide);
-    if (std::ifstream in(cache, std::ios::binary);
-        in && in.read(reinterpret_cast<char*>(ref.data()), ref.size() * sizeof(float))) {
-        std::printf("reference: %s (cached)\n", cache.c_str());
-    } else {
-        std::printf("rendering the %d-spp reference (Sobol) ...\n", reference_spp);
-        std::fflush(stdout);
-        const Image r = render(s, SamplerKind::Sobol, reference_spp, threads);
-        ref = r.luminance;
-        std::ofstream(cache, std::ios::binary)
-            .write(reinterpret_cast<const char*>(ref.data()), ref.size() * sizeof(float));
-        std::printf("reference: %.1f s\n", r.seconds);
-    }
+    const std::vector<float> ref = cachedReference(
+        stem + "_cornell_reference_" + std::to_string(reference_spp) + ".lum", [&] {
+            std::printf("rendering the %d-spp reference (Sobol) ...\n", reference_spp);
+            std::fflush(stdout);
+            const Image r = render(s, SamplerKind::Sobol, reference_spp, threads);
+            std::printf("reference: %.1f s\n", r.seconds);
+            return r.luminance;
+        });
     const std::vector<bool> away = awayFromLight(ref);
 
-    const double pbrt_zsobol = 33.0 * 0.030 * 0.030;  // wall x error^2, all pixels
+    std::vector<float> pbrt_ref;
+    std::vector<bool> pbrt_away;
+    if (!pbrt.empty()) {
+        pbrt_ref = cachedReference(
+            stem + "_pbrt_cornell_reference_" + std::to_string(reference_spp) + ".lum", [&] {
+                std::printf("rendering pbrt-v4's %d-spp reference (zsobol) ...\n", reference_spp);
+                std::fflush(stdout);
+                const PbrtImage r = renderPbrt(pbrt, pbrt_scene, "zsobol", reference_spp, threads,
+                                               stem + "_pbrt_reference");
+                std::printf("pbrt reference: %.1f s\n", r.seconds);
+                return r.luminance;
+            });
+        pbrt_away = awayFromLight(pbrt_ref);
+    }
+
     std::printf("\nCornell box %dx%d, depth %d, %d threads; error = relative RMSE of luminance\n",
                 kSide, kSide, kMaxDepth, threads);
-    std::printf("%-12s %6s %8s %10s %10s %14s\n", "sampler", "spp", "wall s", "err all",
-                "err away", "wall x err^2");
-    for (SamplerKind kind : {SamplerKind::Independent, SamplerKind::Sobol}) {
-        const char* name = kind == SamplerKind::Sobol ? "sobol" : "independent";
-        std::vector<double> log_spp, log_err, secs_per_spp;
-        for (int spp : spps) {
-            const Image im = render(s, kind, spp, threads);
-            const double e_all = relativeRmse(im.luminance, ref, nullptr);
-            const double e_away = relativeRmse(im.luminance, ref, &away);
-            std::printf("%-12s %6d %8.2f %10.4f %10.4f %14.5f\n", name, spp, im.seconds, e_all,
-                        e_away, im.seconds * e_all * e_all);
-            std::fflush(stdout);
-            log_spp.push_back(std::log(spp)), log_err.push_back(std::log(e_all));
-            secs_per_spp.push_back(im.seconds / spp);
+    std::vector<std::string> summary;
+    for (int round = 1; round <= repeats; ++round) {
+        if (repeats > 1) std::printf("\n-- round %d of %d --\n", round, repeats);
+        std::printf("%-20s %6s %8s %10s %10s %14s\n", "sampler", "spp", "wall s", "err all",
+                    "err away", "wall x err^2");
+        // pbrt-v4's figures: measured in this run with --pbrt, else the issue's.
+        double target_err = 0.030, pbrt_zsobol = 33.0 * 0.030 * 0.030, pbrt_independent = 0;
+        if (!pbrt.empty()) {
+            for (const char* sampler_name : {"zsobol", "independent"}) {
+                const PbrtImage im = renderPbrt(pbrt, pbrt_scene, sampler_name, pbrt_spp, threads,
+                                                stem + "_pbrt_" + sampler_name);
+                const double e_all = relativeRmse(im.luminance, pbrt_ref, nullptr);
+                const double e_away = relativeRmse(im.luminance, pbrt_ref, &pbrt_away);
+                const std::string name = std::string("pbrt ") + sampler_name;
+                std::printf("%-20s %6d %8.2f %10.4f %10.4f %14.5f   (pbrt process %.2f s)\n",
+                            name.c_str(), pbrt_spp, im.seconds, e_all, e_away,
+                            im.seconds * e_all * e_all, im.wall_seconds);
+                std::fflush(stdout);
+                if (std::string(sampler_name) == "zsobol") {
+                    target_err = e_all;
+                    pbrt_zsobol = im.seconds * e_all * e_all;
+                } else {
+                    pbrt_independent = im.seconds * e_all * e_all;
+                }
+            }
         }
-        // Least-squares line log err = a + b log spp; spp and time for error 0.030.
-        const size_t n = log_spp.size();
-        double mx = 0, my = 0;
-        for (size_t i = 0; i < n; ++i) mx += log_spp[i] / n, my += log_err[i] / n;
-        double sxy = 0, sxx = 0;
-        for (size_t i = 0; i < n; ++i)
-            sxy += (log_spp[i] - mx) * (log_err[i] - my), sxx += (log_spp[i] - mx) * (log_spp[i] - mx);
-        const double b = sxy / sxx, a = my - b * mx;
-        const double spp_at = std::exp((std::log(0.030) - a) / b);
-        double sec_per_spp = 0;
-        for (double t : secs_per_spp) sec_per_spp += t / n;
-        const double t_at = spp_at * sec_per_spp;
-        std::printf("%-12s error ~ spp^%.2f; pbrt-v4 zsobol's 0.030 at %.0f spp, %.1f s: "
-                    "wall x err^2 = %.4f s vs pbrt-v4 zsobol %.4f s (ratio %.2f)\n\n",
-                    name, b, spp_at, t_at, t_at * 0.030 * 0.030, pbrt_zsobol,
-                    t_at * 0.030 * 0.030 / pbrt_zsobol);
+        for (SamplerKind kind : {SamplerKind::Independent, SamplerKind::Sobol}) {
+            const char* name = kind == SamplerKind::Sobol ? "candela sobol" : "candela independent";
+            std::vector<double> log_spp, log_err, secs_per_spp;
+            for (int spp : spps) {
+                const Image im = render(s, kind, spp, threads);
+                const double e_all = relativeRmse(im.luminance, ref, nullptr);
+                const double e_away = relativeRmse(im.luminance, ref, &away);
+                std::printf("%-20s %6d %8.2f %10.4f %10.4f %14.5f\n", name, spp, im.seconds,
+                            e_all, e_away, im.seconds * e_all * e_all);
+                std::fflush(stdout);
+                log_spp.push_back(std::log(spp)), log_err.push_back(std::log(e_all));
+                secs_per_spp.push_back(im.seconds / spp);
+            }
+            // Spp and time for pbrt zsobol's error on the fitted line, at the mean s/spp.
+            const PowerLaw fit = fitPowerLaw(log_spp, log_err);
+            const double spp_at = fit.sppAt(target_err);
+            double sec_per_spp = 0;
+            for (double t : secs_per_spp) sec_per_spp += t / secs_per_spp.size();
+            const double t_at = spp_at * sec_per_spp;
+            const double product = t_at * target_err * target_err;
+            std::printf("%-20s error ~ spp^%.2f; pbrt-v4 zsobol's %.4f at %.0f spp, %.1f s: "
+                        "wall x err^2 = %.4f s vs pbrt-v4 zsobol %.4f s (ratio %.2f)",
+                        name, fit.b, target_err, spp_at, t_at, product, pbrt_zsobol,
+                        product / pbrt_zsobol);
+            if (pbrt_independent > 0)
+                std::printf(", vs pbrt-v4 independent %.4f s (ratio %.2f)", pbrt_independent,
+                            product / pbrt_independent);
+            std::printf("\n\n");
+            char line[256];
+            std::snprintf(line, sizeof line,
+                          "round %d: %-20s ratio to pbrt-v4 zsobol %.2f (%s)", round, name,
+                          product / pbrt_zsobol,
+                          pbrt.empty() ? "issue 9's quoted figure" : "measured in this run");
+            summary.push_back(line);
+        }
     }
+    if (repeats > 1)
+        for (const std::string& l : summary) std::printf("%s\n", l.c_str());
     return 0;
 }
