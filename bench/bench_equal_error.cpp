@@ -14,15 +14,17 @@
 // With --pbrt PATH (a pbrt-v4 binary; built privately for comparisons, never in CI), the same run
 // also renders the twin scene bench/scenes/cornell_pbrt.pbrt (--pbrt-scene to change) with
 // pbrt-v4: zsobol and independent at --pbrt-spp (64) and its own reference with zsobol (its
-// default) at --reference-spp, cached like ours. pbrt runs with --nthreads equal to --threads; its
-// time is its render loop's, as pbrt records it in the EXR (renderTimeSeconds; its process wall
-// clock, which adds start-up, parsing, BVH build and writing the EXR, is printed beside it), as
-// ours is the render call's. Its RGB OpenEXR (linear
-// sRGB primaries from the cie1931 sensor) is read through OpenImageIO and turned into luminance
-// Y = 0.2126 R + 0.7152 G + 0.0722 B, and the same error function and mask rule are applied
-// against pbrt's own reference. Candela's target error is then pbrt zsobol's measured one. With
-// --repeat N the timed renders (both renderers, interleaved) run N times and each round prints
-// its ratios, so the spread from the shared machine shows.
+// default) at --reference-spp, cached like ours. pbrt runs with --nthreads equal to --threads.
+// Its time is its render loop's as pbrt records it in the EXR (renderTimeSeconds), as ours is
+// the render call's; its process wall clock (adding start-up, parsing, BVH build and the EXR
+// write) is printed beside it. Its RGB OpenEXR (linear sRGB primaries from the cie1931 sensor)
+// is read through OpenImageIO and turned into luminance Y = 0.2126 R + 0.7152 G + 0.0722 B, and
+// the same error function and mask rule are applied against pbrt's own reference. Candela's
+// target errors are then pbrt zsobol's measured ones (all pixels, and away from the light's
+// edge, each on its own fitted error(spp)). With --repeat N the timed renders of both renderers
+// run N times, interleaved, and each round prints its ratios, so the shared machine's spread
+// shows. Each row also gives the render's CPU time (user + system; for pbrt the whole process's),
+// and the summary the ratio by CPU time, which other jobs on the machine disturb less.
 //
 //   build/bench/bench_equal_error [--reference-spp 2048] [--threads 2] [--spp 16,32,64,128]
 //       [--pbrt /path/to/pbrt [--pbrt-scene bench/scenes/cornell_pbrt.pbrt] [--pbrt-spp 64]]
@@ -31,6 +33,8 @@
 // The references are cached next to the binary (bench_equal_error_cornell_reference_<spp>.lum
 // and bench_equal_error_pbrt_cornell_reference_<spp>.lum) and reused; pbrt's scratch files (the
 // sampler wrapper scenes, EXRs and logs) go beside them.
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -58,8 +62,16 @@ constexpr int kMaxDepth = 5;
 
 struct Image {
     std::vector<float> luminance;
-    double seconds = 0;
+    double seconds = 0, cpu_seconds = 0;
 };
+
+// User + system CPU time of this process (RUSAGE_SELF) or of its finished children
+// (RUSAGE_CHILDREN), s. Less sensitive than wall time to other jobs on a shared machine.
+double cpuSeconds(int who) {
+    rusage u{};
+    getrusage(who, &u);
+    return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 Image render(const LoadedScene& s, SamplerKind kind, int spp, int threads) {
     const CameraSpec& c = *s.camera;
@@ -69,10 +81,12 @@ Image render(const LoadedScene& s, SamplerKind kind, int spp, int threads) {
     PathSettings path = pathSettings(s);
     path.max_depth = kMaxDepth;
     path.sampler = kind;
+    const double cpu0 = cpuSeconds(RUSAGE_SELF);
     const auto t0 = Clock::now();
     renderCamera(*s.scene, camera, path, spp, 1, threads, film);
     Image im;
     im.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    im.cpu_seconds = cpuSeconds(RUSAGE_SELF) - cpu0;
     for (int y = 0; y < kSide; ++y)
         for (int x = 0; x < kSide; ++x)
             im.luminance.push_back(film.totals(x, y)[SpectralEstimator::kPhotometric]);
@@ -89,7 +103,8 @@ std::vector<bool> awayFromLight(const std::vector<float>& ref) {
             for (int dy = -2; dy <= 2; ++dy)
                 for (int dx = -2; dx <= 2; ++dx) {
                     const int xx = x + dx, yy = y + dy;
-                    if (xx >= 0 && yy >= 0 && xx < kSide && yy < kSide) away[yy * kSide + xx] = false;
+                    if (xx >= 0 && yy >= 0 && xx < kSide && yy < kSide)
+                        away[yy * kSide + xx] = false;
                 }
         }
     return away;
@@ -110,10 +125,10 @@ double relativeRmse(const std::vector<float>& im, const std::vector<float>& ref,
 // One pbrt-v4 render of `scene` with sampler `sampler_name` at `spp`: a wrapper scene next to
 // `scratch_stem` sets the sampler and includes the twin, pbrt writes <scratch_stem>.exr and its
 // console output to <scratch_stem>.log. seconds = pbrt's render loop (the renderTimeSeconds it
-// writes into the EXR), wall_seconds = the whole process.
+// writes into the EXR), wall_seconds = the whole process, cpu_seconds = the whole process's CPU.
 struct PbrtImage {
     std::vector<float> luminance;
-    double seconds = 0, wall_seconds = 0;
+    double seconds = 0, wall_seconds = 0, cpu_seconds = 0;
 };
 
 PbrtImage renderPbrt(const std::string& pbrt, const std::string& scene,
@@ -125,13 +140,15 @@ PbrtImage renderPbrt(const std::string& pbrt, const std::string& scene,
     std::ofstream(wrapper) << "Sampler \"" << sampler_name << "\"\nInclude \""
                            << fs::absolute(scene).string() << "\"\n";
     fs::remove(exr);
-    const std::string cmd = "\"" + pbrt + "\" --nthreads " + std::to_string(threads) +
-                            " --spp " + std::to_string(spp) + " --outfile \"" + exr + "\" \"" +
-                            wrapper + "\" > \"" + log + "\" 2>&1";
+    const std::string cmd = "\"" + pbrt + "\" --nthreads " + std::to_string(threads) + " --spp " +
+                            std::to_string(spp) + " --outfile \"" + exr + "\" \"" + wrapper +
+                            "\" > \"" + log + "\" 2>&1";
+    const double cpu0 = cpuSeconds(RUSAGE_CHILDREN);
     const auto t0 = Clock::now();
     const int rc = std::system(cmd.c_str());
     PbrtImage im;
     im.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    im.cpu_seconds = cpuSeconds(RUSAGE_CHILDREN) - cpu0;
     if (rc != 0) {
         std::fprintf(stderr, "pbrt failed (%d): %s\nsee %s\n", rc, cmd.c_str(), log.c_str());
         std::exit(1);
@@ -218,8 +235,8 @@ int main(int argc, char** argv) {
     const LoadedScene s = loadScene(CANDELA_DATA_DIR "/scenes/cornell.json");
     const std::string stem = argv[0];
 
-    const std::vector<float> ref = cachedReference(
-        stem + "_cornell_reference_" + std::to_string(reference_spp) + ".lum", [&] {
+    const std::vector<float> ref =
+        cachedReference(stem + "_cornell_reference_" + std::to_string(reference_spp) + ".lum", [&] {
             std::printf("rendering the %d-spp reference (Sobol) ...\n", reference_spp);
             std::fflush(stdout);
             const Image r = render(s, SamplerKind::Sobol, reference_spp, threads);
@@ -248,10 +265,12 @@ int main(int argc, char** argv) {
     std::vector<std::string> summary;
     for (int round = 1; round <= repeats; ++round) {
         if (repeats > 1) std::printf("\n-- round %d of %d --\n", round, repeats);
-        std::printf("%-20s %6s %8s %10s %10s %14s\n", "sampler", "spp", "wall s", "err all",
-                    "err away", "wall x err^2");
+        std::printf("%-20s %6s %8s %8s %10s %10s %14s\n", "sampler", "spp", "wall s", "cpu s",
+                    "err all", "err away", "wall x err^2");
         // pbrt-v4's figures: measured in this run with --pbrt, else the issue's.
         double target_err = 0.030, pbrt_zsobol = 33.0 * 0.030 * 0.030, pbrt_independent = 0;
+        double target_err_away = 0.043, pbrt_zsobol_away = 33.0 * 0.043 * 0.043;
+        double pbrt_zsobol_cpu = 0;  // pbrt zsobol's process CPU s x err^2 (all pixels)
         if (!pbrt.empty()) {
             for (const char* sampler_name : {"zsobol", "independent"}) {
                 const PbrtImage im = renderPbrt(pbrt, pbrt_scene, sampler_name, pbrt_spp, threads,
@@ -259,13 +278,17 @@ int main(int argc, char** argv) {
                 const double e_all = relativeRmse(im.luminance, pbrt_ref, nullptr);
                 const double e_away = relativeRmse(im.luminance, pbrt_ref, &pbrt_away);
                 const std::string name = std::string("pbrt ") + sampler_name;
-                std::printf("%-20s %6d %8.2f %10.4f %10.4f %14.5f   (pbrt process %.2f s)\n",
-                            name.c_str(), pbrt_spp, im.seconds, e_all, e_away,
-                            im.seconds * e_all * e_all, im.wall_seconds);
+                std::printf(
+                    "%-20s %6d %8.2f %8.2f %10.4f %10.4f %14.5f   (pbrt process wall %.2f s)\n",
+                    name.c_str(), pbrt_spp, im.seconds, im.cpu_seconds, e_all, e_away,
+                    im.seconds * e_all * e_all, im.wall_seconds);
                 std::fflush(stdout);
                 if (std::string(sampler_name) == "zsobol") {
                     target_err = e_all;
                     pbrt_zsobol = im.seconds * e_all * e_all;
+                    target_err_away = e_away;
+                    pbrt_zsobol_away = im.seconds * e_away * e_away;
+                    pbrt_zsobol_cpu = im.cpu_seconds * e_all * e_all;
                 } else {
                     pbrt_independent = im.seconds * e_all * e_all;
                 }
@@ -273,16 +296,18 @@ int main(int argc, char** argv) {
         }
         for (SamplerKind kind : {SamplerKind::Independent, SamplerKind::Sobol}) {
             const char* name = kind == SamplerKind::Sobol ? "candela sobol" : "candela independent";
-            std::vector<double> log_spp, log_err, secs_per_spp;
+            std::vector<double> log_spp, log_err, log_err_away, secs_per_spp, cpu_per_spp;
             for (int spp : spps) {
                 const Image im = render(s, kind, spp, threads);
                 const double e_all = relativeRmse(im.luminance, ref, nullptr);
                 const double e_away = relativeRmse(im.luminance, ref, &away);
-                std::printf("%-20s %6d %8.2f %10.4f %10.4f %14.5f\n", name, spp, im.seconds,
-                            e_all, e_away, im.seconds * e_all * e_all);
+                std::printf("%-20s %6d %8.2f %8.2f %10.4f %10.4f %14.5f\n", name, spp, im.seconds,
+                            im.cpu_seconds, e_all, e_away, im.seconds * e_all * e_all);
                 std::fflush(stdout);
                 log_spp.push_back(std::log(spp)), log_err.push_back(std::log(e_all));
+                log_err_away.push_back(std::log(e_away));
                 secs_per_spp.push_back(im.seconds / spp);
+                cpu_per_spp.push_back(im.cpu_seconds / spp);
             }
             // Spp and time for pbrt zsobol's error on the fitted line, at the mean s/spp.
             const PowerLaw fit = fitPowerLaw(log_spp, log_err);
@@ -291,19 +316,36 @@ int main(int argc, char** argv) {
             for (double t : secs_per_spp) sec_per_spp += t / secs_per_spp.size();
             const double t_at = spp_at * sec_per_spp;
             const double product = t_at * target_err * target_err;
-            std::printf("%-20s error ~ spp^%.2f; pbrt-v4 zsobol's %.4f at %.0f spp, %.1f s: "
-                        "wall x err^2 = %.4f s vs pbrt-v4 zsobol %.4f s (ratio %.2f)",
-                        name, fit.b, target_err, spp_at, t_at, product, pbrt_zsobol,
-                        product / pbrt_zsobol);
+            std::printf(
+                "%-20s error ~ spp^%.2f; pbrt-v4 zsobol's %.4f at %.0f spp, %.1f s: "
+                "wall x err^2 = %.4f s vs pbrt-v4 zsobol %.4f s (ratio %.2f)",
+                name, fit.b, target_err, spp_at, t_at, product, pbrt_zsobol, product / pbrt_zsobol);
             if (pbrt_independent > 0)
                 std::printf(", vs pbrt-v4 independent %.4f s (ratio %.2f)", pbrt_independent,
                             product / pbrt_independent);
-            std::printf("\n\n");
-            char line[256];
+            // The same away from the light's edge, against pbrt zsobol's error there.
+            const PowerLaw fit_away = fitPowerLaw(log_spp, log_err_away);
+            const double t_away = fit_away.sppAt(target_err_away) * sec_per_spp;
+            const double product_away = t_away * target_err_away * target_err_away;
+            std::printf(
+                "\n%-20s away from the light's edge: error ~ spp^%.2f; pbrt-v4 zsobol's "
+                "%.4f at %.0f spp, %.1f s: wall x err^2 = %.4f s vs pbrt-v4 zsobol "
+                "%.4f s (ratio %.2f)\n\n",
+                name, fit_away.b, target_err_away, fit_away.sppAt(target_err_away), t_away,
+                product_away, pbrt_zsobol_away, product_away / pbrt_zsobol_away);
+            // By CPU time instead of wall time (pbrt's CPU includes its start-up and parsing).
+            double cpu_spp = 0;
+            for (double t : cpu_per_spp) cpu_spp += t / cpu_per_spp.size();
+            const double cpu_ratio =
+                pbrt_zsobol_cpu > 0 ? spp_at * cpu_spp * target_err * target_err / pbrt_zsobol_cpu
+                                    : NAN;
+            char line[320];
             std::snprintf(line, sizeof line,
-                          "round %d: %-20s ratio to pbrt-v4 zsobol %.2f (%s)", round, name,
-                          product / pbrt_zsobol,
-                          pbrt.empty() ? "issue 9's quoted figure" : "measured in this run");
+                          "round %d: %-20s ratio to pbrt-v4 zsobol %.2f all pixels, %.2f away "
+                          "from the light's edge, %.2f all pixels by CPU time (%s)",
+                          round, name, product / pbrt_zsobol, product_away / pbrt_zsobol_away,
+                          cpu_ratio,
+                          pbrt.empty() ? "issue 9's quoted figures" : "measured in this run");
             summary.push_back(line);
         }
     }
