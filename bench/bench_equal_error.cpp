@@ -30,7 +30,8 @@
 //       [--pbrt /path/to/pbrt [--pbrt-scene bench/scenes/cornell_pbrt.pbrt] [--pbrt-spp 64]]
 //       [--repeat 1]
 //
-// The references are cached next to the binary (bench_equal_error_cornell_reference_<spp>.lum
+// The references are cached next to the binary
+// (bench_equal_error_cornell_reference_<spp>_seed2.lum, rendered with another seed than the images,
 // and bench_equal_error_pbrt_cornell_reference_<spp>.lum) and reused; pbrt's scratch files (the
 // sampler wrapper scenes, EXRs and logs) go beside them.
 #include <sys/resource.h>
@@ -73,7 +74,14 @@ double cpuSeconds(int who) {
     return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-Image render(const LoadedScene& s, SamplerKind kind, int spp, int threads) {
+// Seeds: the measured images use kImageSeed; Candela's reference another seed, so that the
+// images' samples are not among the reference's (with one seed, the first n samples of a pixel
+// are the same paths at every spp, and an n-spp image would be a part of its own reference).
+constexpr uint64_t kImageSeed = 1;
+constexpr uint64_t kReferenceSeed = 2;
+
+Image render(const LoadedScene& s, SamplerKind kind, int spp, int threads,
+             uint64_t seed = kImageSeed) {
     const CameraSpec& c = *s.camera;
     const PerspectiveCamera camera(c.from, c.to, c.up, c.fov_deg, kSide, kSide);
     const SpectralEstimator estimator(s.spectral.min_nm, s.spectral.max_nm, 10);
@@ -83,7 +91,7 @@ Image render(const LoadedScene& s, SamplerKind kind, int spp, int threads) {
     path.sampler = kind;
     const double cpu0 = cpuSeconds(RUSAGE_SELF);
     const auto t0 = Clock::now();
-    renderCamera(*s.scene, camera, path, spp, 1, threads, film);
+    renderCamera(*s.scene, camera, path, spp, seed, threads, film);
     Image im;
     im.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     im.cpu_seconds = cpuSeconds(RUSAGE_SELF) - cpu0;
@@ -235,11 +243,13 @@ int main(int argc, char** argv) {
     const LoadedScene s = loadScene(CANDELA_DATA_DIR "/scenes/cornell.json");
     const std::string stem = argv[0];
 
-    const std::vector<float> ref =
-        cachedReference(stem + "_cornell_reference_" + std::to_string(reference_spp) + ".lum", [&] {
+    const std::vector<float> ref = cachedReference(
+        stem + "_cornell_reference_" + std::to_string(reference_spp) + "_seed" +
+            std::to_string(kReferenceSeed) + ".lum",
+        [&] {
             std::printf("rendering the %d-spp reference (Sobol) ...\n", reference_spp);
             std::fflush(stdout);
-            const Image r = render(s, SamplerKind::Sobol, reference_spp, threads);
+            const Image r = render(s, SamplerKind::Sobol, reference_spp, threads, kReferenceSeed);
             std::printf("reference: %.1f s\n", r.seconds);
             return r.luminance;
         });
