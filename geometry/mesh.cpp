@@ -26,7 +26,22 @@ class Mesh final : public Shape {
           normals_(std::move(normals)),
           tangents_(std::move(tangents)),
           cdf_(std::move(cdf)),
-          area_m2_(area) {}
+          area_m2_(area) {
+        if (mesh_.corner_uv.empty()) return;
+        // Texture coordinates per metre of each triangle, for ray-cone footprints: sqrt of
+        // |uv triangle area| / |world triangle area|, both as twice the area.
+        uv_per_m_.resize(mesh_.indices.size() / 3);
+        for (size_t t = 0; t < uv_per_m_.size(); ++t) {
+            const size_t c = 3 * t;
+            const double* uv = &mesh_.corner_uv[2 * c];
+            const double uv2 =
+                std::abs((uv[2] - uv[0]) * (uv[5] - uv[1]) - (uv[4] - uv[0]) * (uv[3] - uv[1]));
+            const Vec3& p0 = mesh_.positions[mesh_.indices[c]];
+            const double world2 = length(cross(mesh_.positions[mesh_.indices[c + 1]] - p0,
+                                               mesh_.positions[mesh_.indices[c + 2]] - p0));
+            uv_per_m_[t] = world2 > 0 ? std::sqrt(uv2 / world2) : 0.0;
+        }
+    }
 
     double area_m2() const override { return area_m2_; }
 
@@ -67,13 +82,7 @@ class Mesh final : public Shape {
             const double v = b0 * uv[1] + b1 * uv[3] + b2 * uv[5];
             if (std::isfinite(u) && std::isfinite(v)) {
                 d.u = u, d.v = v;
-                // |uv triangle area| / |world triangle area|, both as twice the area.
-                const double uv2 = std::abs((uv[2] - uv[0]) * (uv[5] - uv[1]) -
-                                            (uv[4] - uv[0]) * (uv[3] - uv[1]));
-                const Vec3& p0 = mesh_.positions[mesh_.indices[c]];
-                const double world2 = length(cross(mesh_.positions[mesh_.indices[c + 1]] - p0,
-                                                   mesh_.positions[mesh_.indices[c + 2]] - p0));
-                d.uv_per_m = world2 > 0 ? std::sqrt(uv2 / world2) : 0.0;
+                d.uv_per_m = uv_per_m_[prim_id];
             }
         }
         if (!mesh_.corner_normals.empty()) {
@@ -89,9 +98,10 @@ class Mesh final : public Shape {
 
   private:
     TriangleMesh mesh_;
-    std::vector<Vec3> normals_;   // per triangle, unit, by counter-clockwise winding
-    std::vector<Vec3> tangents_;  // per triangle, unit dp/du in the plane, or zero (no UVs)
-    std::vector<double> cdf_;     // running sum of triangle areas, m2
+    std::vector<Vec3> normals_;     // per triangle, unit, by counter-clockwise winding
+    std::vector<Vec3> tangents_;    // per triangle, unit dp/du in the plane, or zero (no UVs)
+    std::vector<double> cdf_;       // running sum of triangle areas, m2
+    std::vector<double> uv_per_m_;  // per triangle, texture coordinates per metre (UVs only)
     double area_m2_;
 };
 
