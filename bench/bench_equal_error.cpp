@@ -51,6 +51,7 @@
 #include "app/scene_run.h"
 #include "picture_io/image_file.h"
 #include "scene_io/scene_loader.h"
+#include "spectral/rgb_colorspace.h"
 #include "transport/renderer.h"
 
 using namespace candela;
@@ -182,7 +183,9 @@ PbrtImage renderPbrt(const std::string& pbrt, const std::string& scene,
     for (int y = 0; y < kSide; ++y)
         for (int x = 0; x < kSide; ++x) {
             const float* c = f.at(x, y);  // linear Rec.709 / sRGB primaries
-            im.luminance.push_back(0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2]);
+            // Y from the space's own matrix (its middle row: 0.2126, 0.7152, 0.0722).
+            const Vec3d xyz = rec709().toXyz(Vec3d{{c[0], c[1], c[2]}});
+            im.luminance.push_back(static_cast<float>(xyz[1]));
         }
     return im;
 }
