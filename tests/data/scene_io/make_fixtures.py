@@ -4,22 +4,17 @@ only; run from this folder: python3 make_fixtures.py. Every number the tests che
 here literally, so the tests can quote the files, not the loader."""
 import base64
 import json
+import os
 import struct
-import zlib
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "scripts"))
+from minimal_png import png as png_of_pixels  # noqa: E402
 
 
 def png(path, width, height, rows):
     """8-bit RGB PNG, no colour chunk (readers take it as sRGB). rows: list of lists of (r,g,b)."""
-    raw = b"".join(b"\x00" + bytes(c for px in row for c in px) for row in rows)
-
-    def chunk(tag, data):
-        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data))
-
-    with open(path, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n")
-        f.write(chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)))
-        f.write(chunk(b"IDAT", zlib.compress(raw)))
-        f.write(chunk(b"IEND", b""))
+    png_of_pixels(path, width, height, lambda x, y: rows[y][x])
 
 
 # 2 x 2 texels, rows from the top: red-ish, green-ish / blue-ish, grey.
