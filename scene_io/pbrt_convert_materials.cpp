@@ -228,7 +228,8 @@ std::optional<json> Converter::material(const PbrtStatement& st, const std::stri
         // A scattering layer (albedo > 0) is not modelled.
         if (p.find("albedo")) unsupported("coating albedo", st.loc, what + ": coating albedo");
         const double thickness = p.getFloat("thickness", 0.01);
-        if (!(thickness >= 0)) fail(st.loc, what + ": \"thickness\" must be >= 0");
+        if (!(std::isfinite(thickness) && thickness >= 0))
+            fail(st.loc, what + ": \"thickness\" must be finite and >= 0");
         m["coating_optical_depth"] = thickness;
         p.getInt("maxdepth", 10);
         p.getInt("nsamples", 1);

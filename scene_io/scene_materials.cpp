@@ -219,33 +219,30 @@ class MaterialReader {
         return out;
     }
 
-    // coated_diffuse's "coating_optical_depth": a number or spectrum >= 0 (dimensionless).
-    SpectrumTextureRef opticalDepth(const json& v, const JsonLoc& at) const {
-        const json* a = ctx_.find(v, "coating_optical_depth");
+    // A number or spectrum >= 0 under `key`, or null if absent: coated_diffuse's
+    // "coating_optical_depth" (dimensionless), a dielectric's "absorption_per_m" (1/m).
+    SpectrumTextureRef optionalNonNegative(const json& v, const JsonLoc& at, const char* key,
+                                           const std::string& what) const {
+        const json* a = ctx_.find(v, key);
         if (!a) return nullptr;
-        const JsonLoc aat = at.key("coating_optical_depth");
+        const JsonLoc aat = at.key(key);
         if (a->is_number()) {  // one number: the same at every wavelength (one table)
-            const double tau = ctx_.number(*a, aat);
-            if (!(std::isfinite(tau) && tau >= 0))
-                ctx_.fail(aat, "the coating's optical depth must be >= 0, got " + a->dump());
-            return constantTexture(tau, min_nm_, max_nm_);
+            const double x = ctx_.number(*a, aat);
+            if (!(std::isfinite(x) && x >= 0))
+                ctx_.fail(aat, what + " must be >= 0, got " + a->dump());
+            return constantTexture(x, min_nm_, max_nm_);
         }
         const Spectrum s = parseSpectrum(ctx_, *a, aat, SpectrumUse::Light);
         checkEverywhere(
             s, aat, [](double x) { return std::isfinite(x) && x >= 0; },
-            "the coating's optical depth must be >= 0");
+            (what + " must be >= 0").c_str());
         return constantTexture(s, min_nm_, max_nm_);
     }
-
+    SpectrumTextureRef opticalDepth(const json& v, const JsonLoc& at) const {
+        return optionalNonNegative(v, at, "coating_optical_depth", "the coating's optical depth");
+    }
     SpectrumTextureRef optionalAbsorption(const json& v, const JsonLoc& at) const {
-        const json* a = ctx_.find(v, "absorption_per_m");
-        if (!a) return nullptr;
-        const JsonLoc aat = at.key("absorption_per_m");
-        const Spectrum s = parseSpectrum(ctx_, *a, aat, SpectrumUse::Light);
-        checkEverywhere(
-            s, aat, [](double x) { return std::isfinite(x) && x >= 0; },
-            "the absorption coefficient (1/m) must be >= 0");
-        return constantTexture(s, min_nm_, max_nm_);
+        return optionalNonNegative(v, at, "absorption_per_m", "the absorption coefficient (1/m)");
     }
 
     std::unique_ptr<Material> conductor(const json& v, const JsonLoc& at) const {

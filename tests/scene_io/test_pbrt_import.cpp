@@ -139,9 +139,10 @@ TEST_CASE("pbrt import: imagemap filters map onto trilinear MIP mapping", "[pbrt
     auto scene = [](const std::string& filter) {
         return "WorldBegin\nTexture \"t\" \"spectrum\" \"imagemap\" \"string filename\" "
                "\"grey.png\" \"string filter\" \"" +
-               filter + "\"\nMaterial \"diffuse\" \"texture reflectance\" \"t\"\n"
-                        "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"point2 uv\" "
-                        "[0 0 1 0 0 1] \"integer indices\" [0 1 2]\n";
+               filter +
+               "\"\nMaterial \"diffuse\" \"texture reflectance\" \"t\"\n"
+               "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"point2 uv\" "
+               "[0 0 1 0 0 1] \"integer indices\" [0 1 2]\n";
     };
     // pbrt-v4's bilinear (its default) and trilinear both read its MIP pyramid: Candela's default
     // trilinear filter, so the JSON names none.
@@ -160,8 +161,9 @@ TEST_CASE("pbrt import: imagemap filters map onto trilinear MIP mapping", "[pbrt
           "test.pbrt:2: imagemap filter \"ewa\" is not supported (filtered trilinearly)");
     CHECK(importText(scene("point")).warnings.size() == 1);
     CHECK(errorOf([&] { importText(scene("ewa"), true); }).rfind("test.pbrt:2: imagemap", 0) == 0);
-    CHECK(errorOf([&] { importText(scene("lanczos")); })
-              .rfind("test.pbrt:2: Texture \"t\": unknown filter \"lanczos\"", 0) == 0);
+    CHECK(errorOf([&] {
+              importText(scene("lanczos"));
+          }).rfind("test.pbrt:2: Texture \"t\": unknown filter \"lanczos\"", 0) == 0);
 }
 
 TEST_CASE("pbrt import: named spectra, RGB uplifts and the conductor's reflectance as pbrt-v4",
@@ -276,7 +278,9 @@ TEST_CASE("pbrt import: malformed input is an InputError naming the file and lin
         {"WorldBegin\nShape \"sphere\" \"point3 P\" [ 1 2 ]\n", "test.pbrt:2: point parameter"},
         {"WorldBegin\nAttributeEnd\n", "test.pbrt:2: unmatched AttributeEnd"},
         {"WorldBegin\nMaterial \"coateddiffuse\" \"float thickness\" -0.5\n",
-         "test.pbrt:2: Material \"coateddiffuse\": \"thickness\" must be >= 0"},
+         "test.pbrt:2: Material \"coateddiffuse\": \"thickness\" must be finite and >= 0"},
+        {"WorldBegin\nMaterial \"coateddiffuse\" \"float thickness\" 1e999\n",
+         "test.pbrt:2: malformed number \"1e999\""},  // an infinite thickness
         {"WorldBegin\nShape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] "
          "\"integer indices\" [0 1 5]\n",
          "test.pbrt:2: Shape \"trianglemesh\": index 5 is out of range"},
