@@ -2,8 +2,9 @@
 // Sun's fdlibm kernels __kernel_sin and __kernel_cos (minimax polynomials on [-pi/4, pi/4],
 // error below one ulp) after a Cody-Waite reduction by the nearest multiple n of pi/2 (pi/2 split
 // as a 33-bit head and a tail, so n pi/2 is subtracted exactly for the small n of sampling
-// angles). Half the time of libm's sincos, whose range checks and argument tables are for any
-// double. For |x| > kSinCosFastLimit it defers to std::sin and std::cos.
+// angles). libm's sincos pays for range checks and argument tables meant for any double; the gain
+// is measured only inside the renderer (README Benchmarks: 43c860e, about 1% of a render), not by
+// a benchmark of its own. For |x| > kSinCosFastLimit it defers to std::sin and std::cos.
 #pragma once
 
 #include <cmath>
