@@ -42,6 +42,9 @@ WavelengthSampler::WavelengthSampler(double min_nm, double max_nm, int active_la
         cdf_[i + 1] = cdf_[i] + pdf_[i] * step_nm_;
     }
     for (double& c : cdf_) c /= cdf_.back();  // remove rounding
+    // Each cell's share of the CDF is at least kUniformShare / cells = 0.75 / cells, more than
+    // 1 / (2 cells): so with 2 cells guide entries no guide interval spans two cell boundaries
+    // and sample() steps at most one cell from its guide.
     guide_.resize(2 * cells);
     int cell = 0;
     for (size_t k = 0; k < guide_.size(); ++k) {
@@ -59,7 +62,10 @@ SampledWavelengths WavelengthSampler::sample(double u, double lane_step) const {
         double ui = u + i * step;
         ui -= std::floor(ui);
         size_t cell = guide_[std::min(static_cast<size_t>(ui * guide_.size()), guide_.size() - 1)];
-        while (cell + 1 < pdf_.size() && cdf_[cell + 1] <= ui) ++cell;
+        // Every cell holds more than 1 / guide_.size() of the CDF (see the constructor), so one
+        // guide interval contains at most one cell boundary: one step, taken without a branch
+        // (which, taken half the time at random, mispredicted half the time).
+        cell += cdf_[cell + 1] <= ui;
         const double within = (ui - cdf_[cell]) / (cdf_[cell + 1] - cdf_[cell]);
         w.lambda_nm_[i] = std::clamp(min_nm_ + (cell + within) * step_nm_, min_nm_, max_nm_);
         w.pdf_[i] = i < active_lanes_ ? static_cast<float>(pdf_[cell]) : 0.0f;

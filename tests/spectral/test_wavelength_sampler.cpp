@@ -189,3 +189,35 @@ TEST_CASE("wavelength sampler: the density changes by at most 0.25% across 1 nm 
         CHECK(largest >= 0.00240 * bin_nm);  // the hand figure, not a loose bound
     }
 }
+
+TEST_CASE("wavelength sampler: every drawn wavelength lies in the cell whose pdf it reports",
+          "[analytic]") {
+    // The inverse CDF finds its cell from a guide table and at most one step: a wrong cell would
+    // put the wavelength outside the cell it takes its pdf from (or beyond the range), and make
+    // the map from u to wavelength jump backwards. 2^20 values of u per range, in order.
+    for (const Range& r : kRanges) {
+        for (int lanes : {1, 3, 4}) {
+            const WavelengthSampler s(r.lo, r.hi, lanes);
+            INFO("range " << r.lo << "-" << r.hi << ", " << lanes << " lanes");
+            const int n = 1 << 20;
+            double previous = r.lo;
+            int mismatched = 0, backwards = 0, outside = 0;
+            for (int k = 0; k < n; ++k) {
+                const double u = (k + 0.5) / n;
+                const SampledWavelengths wl = s.sample(u, 0.999);  // lane 1 at u - 0.001
+                const double l = wl.lambda_nm(0);
+                if (l < r.lo || l > r.hi) ++outside;
+                if (l < previous) ++backwards;
+                previous = l;
+                // Either neighbour at a cell boundary.
+                const double p = wl.pdf(0);
+                const double below = s.pdf_per_nm(l - 1e-9 * r.hi),
+                             above = s.pdf_per_nm(l + 1e-9 * r.hi);
+                if (std::abs(p - below) > 1e-6 * p && std::abs(p - above) > 1e-6 * p) ++mismatched;
+            }
+            CHECK(outside == 0);
+            CHECK(backwards == 0);
+            CHECK(mismatched == 0);
+        }
+    }
+}
