@@ -45,6 +45,11 @@ CoatedDiffuseMaterial::CoatedDiffuseMaterial(SpectrumTextureRef albedo, Spectrum
                 }
         }
     }
+    if (ior_->isConstantInWavelength()) constant_eta_ = ior_->evaluate(ShadingPoint{}, min_nm);
+    if (!optical_depth_)
+        constant_tau_ = 0.0;
+    else if (optical_depth_->isConstantInWavelength())
+        constant_tau_ = optical_depth_->evaluate(ShadingPoint{}, min_nm);
     const bool varies = film_.has_value() || !ior_->isConstantInWavelength() ||
                         (optical_depth_ && !optical_depth_->isConstantInWavelength());
     if (!varies) {
@@ -60,20 +65,22 @@ unsigned CoatedDiffuseMaterial::flags() const {
            (distribution_.effectivelySmooth() ? kBsdfSpecular : kBsdfGlossy);
 }
 
-double CoatedDiffuseMaterial::coatingReflectance(double cos, double lambda_nm) const {
-    const double eta = ior_->evaluate(ShadingPoint{}, lambda_nm);
+double CoatedDiffuseMaterial::coatingReflectance(double cos, double eta, double lambda_nm) const {
     if (film_) return thinFilmReflectance(std::abs(cos), 1.0, *film_, eta, lambda_nm);
     return fresnelDielectric(std::abs(cos), eta);
 }
 
-double CoatedDiffuseMaterial::coatingTransmittance(double mu, double lambda_nm) const {
-    if (!optical_depth_) return 1.0;
-    const double tau = optical_depth_->evaluate(ShadingPoint{}, lambda_nm);
-    if (tau == 0) return 1.0;
-    const double eta = ior_->evaluate(ShadingPoint{}, lambda_nm);
+double CoatedDiffuseMaterial::inverseRefractedCos(double mu, double eta) {
     const double cos_t2 = 1.0 - (1.0 - mu * mu) / (eta * eta);
-    if (!(cos_t2 > 0)) return 0.0;  // no refracted ray (eta < 1 beyond the critical angle)
-    return std::exp(-tau / std::sqrt(cos_t2));
+    return cos_t2 > 0 ? 1.0 / std::sqrt(cos_t2) : INFINITY;  // none beyond the critical angle
+}
+
+double CoatedDiffuseMaterial::coatingTransmittance(double mu, double lambda_nm) const {
+    return transmittance(coatingAt(lambda_nm), mu);
+}
+double CoatedDiffuseMaterial::transmittance(const Coating& c, double mu) {
+    if (c.tau == 0) return 1.0;
+    return std::exp(-c.tau * inverseRefractedCos(mu, c.eta));
 }
 
 CoatedDiffuseMaterial::Table CoatedDiffuseMaterial::tabulate(double lambda_nm) const {
@@ -82,14 +89,14 @@ CoatedDiffuseMaterial::Table CoatedDiffuseMaterial::tabulate(double lambda_nm) c
     for (int j = 0; j < kCosines; ++j) {
         const double mu = std::max(1e-4, static_cast<double>(j) / (kCosines - 1));
         if (distribution_.effectivelySmooth()) {
-            t.e.push_back(coatingReflectance(mu, lambda_nm));
+            t.e.push_back(coatingReflectance(mu, eta, lambda_nm));
             continue;
         }
         // E(wo) = int f_spec cos dwi = mean over visible normals of F(wo.wm) G(wo, wi) / G1(wo),
         // the strata below the surface counting 0.
         double sum = 0;
         for (const Facet& f : facets_[j])
-            sum += coatingReflectance(f.cos_om, lambda_nm) * f.g_over_g1;
+            sum += coatingReflectance(f.cos_om, eta, lambda_nm) * f.g_over_g1;
         t.e.push_back(sum / (kAlbedoStrata * kAlbedoStrata));
     }
     // K, X and Fbar (header) from the smooth interface, by the midpoint rule on a fine grid (E
@@ -101,12 +108,11 @@ CoatedDiffuseMaterial::Table CoatedDiffuseMaterial::tabulate(double lambda_nm) c
         const double mu = (i + 0.5) / m;
         const double x = mu * (kCosines - 1);
         const int j = std::min(static_cast<int>(x), kCosines - 2);
-        // E as lookupE returns it: F itself for a smooth coating, so that K = eta^2 X.
-        const double e = distribution_.effectivelySmooth()
-                             ? coatingReflectance(mu, lambda_nm)
-                             : t.e[j] + (x - j) * (t.e[j + 1] - t.e[j]);
-        const double tr = coatingTransmittance(mu, lambda_nm);
-        const double f = coatingReflectance(mu, lambda_nm);
+        // E as specularAlbedo returns it: F itself for a smooth coating, so that K = eta^2 X.
+        const double f = coatingReflectance(mu, eta, lambda_nm);
+        const double e =
+            distribution_.effectivelySmooth() ? f : t.e[j] + (x - j) * (t.e[j + 1] - t.e[j]);
+        const double tr = tau > 0 ? std::exp(-tau * inverseRefractedCos(mu, eta)) : 1.0;
         k += 2.0 * (1.0 - e) * tr * mu / m;
         escape += 2.0 * (1.0 - f) * tr * mu / m;
         escape_twice += 2.0 * (1.0 - f) * tr * tr * mu / m;
@@ -119,123 +125,139 @@ CoatedDiffuseMaterial::Table CoatedDiffuseMaterial::tabulate(double lambda_nm) c
     return t;
 }
 
-const CoatedDiffuseMaterial::Table& CoatedDiffuseMaterial::tableAt(double lambda_nm, double* t,
-                                                                   const Table** next) const {
+CoatedDiffuseMaterial::Coating CoatedDiffuseMaterial::coatingAt(double lambda_nm) const {
+    Coating c;
+    c.lambda_nm = lambda_nm;
+    c.eta = std::isnan(constant_eta_) ? ior_->evaluate(ShadingPoint{}, lambda_nm) : constant_eta_;
+    c.tau = !std::isnan(constant_tau_) ? constant_tau_
+            : optical_depth_           ? optical_depth_->evaluate(ShadingPoint{}, lambda_nm)
+                                       : 0.0;
     if (tables_.size() == 1) {
-        *t = 0;
-        *next = &tables_[0];
-        return tables_[0];
+        c.a = c.b = &tables_[0];
+        c.t = 0;
+    } else {
+        const double x = std::clamp((lambda_nm - min_nm_) / step_nm_, 0.0,
+                                    static_cast<double>(tables_.size() - 1));
+        const size_t i = std::min(static_cast<size_t>(x), tables_.size() - 2);
+        c.t = x - i;
+        c.a = &tables_[i];
+        c.b = &tables_[i + 1];
     }
-    const double x =
-        std::clamp((lambda_nm - min_nm_) / step_nm_, 0.0, static_cast<double>(tables_.size() - 1));
-    const size_t i = std::min(static_cast<size_t>(x), tables_.size() - 2);
-    *t = x - i;
-    *next = &tables_[i + 1];
-    return tables_[i];
+    c.k = (1 - c.t) * c.a->k + c.t * c.b->k;
+    c.fbar = (1 - c.t) * c.a->fbar + c.t * c.b->fbar;
+    c.escape = (1 - c.t) * c.a->escape + c.t * c.b->escape;
+    return c;
 }
 
-double CoatedDiffuseMaterial::lookupE(double mu, double lambda_nm) const {
+CoatedDiffuseMaterial::Lanes CoatedDiffuseMaterial::lanesAt(const SampledWavelengths& wl) const {
+    Lanes lanes;
+    for (int i = 0; i < SampledWavelengths::N; ++i) lanes[i] = coatingAt(wl.lambda_nm(i));
+    return lanes;
+}
+
+double CoatedDiffuseMaterial::specularAlbedo(const Coating& c, double mu) const {
     // A smooth coating's E is F, taken exactly: the specular lobe reflects exactly F, and the
     // table's linear interpolation between 32 cosines would leave rho(wo) of a white base short of
     // 1 by E_table - F (1.4e-3 at 80 degrees, 4e-3 at 89 for ior 1.5).
-    if (distribution_.effectivelySmooth()) return coatingReflectance(mu, lambda_nm);
-    auto at = [mu](const Table& tab) {
-        const double x = std::clamp(mu, 0.0, 1.0) * (kCosines - 1);
-        const int j = std::min(static_cast<int>(x), kCosines - 2);
-        return tab.e[j] + (x - j) * (tab.e[j + 1] - tab.e[j]);
-    };
-    double t;
-    const Table* b;
-    const Table& a = tableAt(lambda_nm, &t, &b);
-    return (1 - t) * at(a) + t * at(*b);
+    if (distribution_.effectivelySmooth()) return coatingReflectance(mu, c.eta, c.lambda_nm);
+    const double x = std::clamp(mu, 0.0, 1.0) * (kCosines - 1);
+    const int j = std::min(static_cast<int>(x), kCosines - 2);
+    auto at = [&](const Table& tab) { return tab.e[j] + (x - j) * (tab.e[j + 1] - tab.e[j]); };
+    return (1 - c.t) * at(*c.a) + c.t * at(*c.b);
 }
 
 double CoatedDiffuseMaterial::specularAlbedo(double mu, double lambda_nm) const {
-    return lookupE(mu, lambda_nm);
+    return specularAlbedo(coatingAt(lambda_nm), mu);
 }
 double CoatedDiffuseMaterial::escapeNormalisation(double lambda_nm) const {
-    double t;
-    const Table* b;
-    const Table& a = tableAt(lambda_nm, &t, &b);
-    return (1 - t) * a.k + t * b->k;
+    return coatingAt(lambda_nm).k;
 }
 double CoatedDiffuseMaterial::internalReflectance(double lambda_nm) const {
-    double t;
-    const Table* b;
-    const Table& a = tableAt(lambda_nm, &t, &b);
-    return (1 - t) * a.fbar + t * b->fbar;
+    return coatingAt(lambda_nm).fbar;
 }
 double CoatedDiffuseMaterial::escapingFraction(double lambda_nm) const {
-    double t;
-    const Table* b;
-    const Table& a = tableAt(lambda_nm, &t, &b);
-    return (1 - t) * a.escape + t * b->escape;
+    return coatingAt(lambda_nm).escape;
 }
 
-SampledSpectrum CoatedDiffuseMaterial::specularF(double cos, const SampledWavelengths& wl) const {
+SampledSpectrum CoatedDiffuseMaterial::specularF(double cos, const Lanes& lanes) const {
     SampledSpectrum f;
     for (int i = 0; i < SampledWavelengths::N; ++i)
-        f[i] = static_cast<float>(coatingReflectance(cos, wl.lambda_nm(i)));
+        f[i] = static_cast<float>(coatingReflectance(cos, lanes[i].eta, lanes[i].lambda_nm));
     return f;
 }
 
-SampledSpectrum CoatedDiffuseMaterial::diffuse(const ShadingPoint& at, double mu_o, double mu_i,
-                                               const SampledWavelengths& wl) const {
-    const SampledSpectrum rho = albedo_->valueAt(at, wl);
+SampledSpectrum CoatedDiffuseMaterial::diffuse(const Outgoing& o, double mu_i) const {
     SampledSpectrum f;
     for (int i = 0; i < SampledWavelengths::N; ++i) {
-        const double l = wl.lambda_nm(i);
-        const double fbar = internalReflectance(l), k = escapeNormalisation(l);
-        const double x = escapingFraction(l);
-        double value = rho[i] * (1.0 - lookupE(mu_i, l)) * (1.0 - lookupE(mu_o, l)) * x /
-                       (kPi * k * (1.0 - rho[i] * fbar));
-        if (optical_depth_) value *= coatingTransmittance(mu_i, l) * coatingTransmittance(mu_o, l);
+        const Coating& c = o.lanes[i];
+        double value = o.diffuse_factor[i] * (1.0 - specularAlbedo(c, mu_i));
+        // T(mu_i) T(mu_o) in one exponential.
+        if (c.tau > 0)
+            value *= std::exp(-c.tau * (inverseRefractedCos(mu_i, c.eta) + o.inverse_cos_t_o[i]));
         f[i] = static_cast<float>(value);
     }
     return f;
 }
 
-double CoatedDiffuseMaterial::specularProbability(const ShadingPoint& at, double mu_o,
-                                                  const SampledWavelengths& wl) const {
+CoatedDiffuseMaterial::Outgoing CoatedDiffuseMaterial::outgoing(
+    const ShadingPoint& at, double mu_o, const SampledWavelengths& wl) const {
+    Outgoing o;
+    o.lanes = lanesAt(wl);
+    const SampledSpectrum rho = albedo_->valueAt(at, wl);
     SampledSpectrum e;
-    for (int i = 0; i < SampledWavelengths::N; ++i)
-        e[i] = static_cast<float>(lookupE(mu_o, wl.lambda_nm(i)));
-    const double es = activeLaneMean(e, wl);
-    const double rho = activeLaneMean(albedo_->valueAt(at, wl), wl);
-    const double total = es + (1.0 - es) * rho;
-    return total > 0 ? es / total : 1.0;
+    for (int i = 0; i < SampledWavelengths::N; ++i) {
+        const Coating& c = o.lanes[i];
+        const double e_o = specularAlbedo(c, mu_o);
+        o.diffuse_factor[i] =
+            rho[i] * (1.0 - e_o) * c.escape / (kPi * c.k * (1.0 - rho[i] * c.fbar));
+        o.inverse_cos_t_o[i] = c.tau > 0 ? inverseRefractedCos(mu_o, c.eta) : 0.0;
+        e[i] = static_cast<float>(e_o);
+    }
+    // The specular lobe is chosen with its albedo's share of E + (1 - E) rho (lane means).
+    const double es = activeLaneMean(e, wl), rho_mean = activeLaneMean(rho, wl);
+    const double total = es + (1.0 - es) * rho_mean;
+    o.p_specular = total > 0 ? es / total : 1.0;
+    return o;
 }
 
-SampledSpectrum CoatedDiffuseMaterial::eval(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
-                                            const SampledWavelengths& wl) const {
-    if (!(wo.z > 0) || !(wi.z > 0)) return {};
-    SampledSpectrum f = diffuse(at, wo.z, wi.z, wl);
+SampledSpectrum CoatedDiffuseMaterial::eval(const Outgoing& o, const Vec3& wo,
+                                            const Vec3& wi) const {
+    SampledSpectrum f = diffuse(o, wi.z);
     if (!distribution_.effectivelySmooth()) {
         Vec3 wm = wo + wi;
         const double len = length(wm);
         if (len > 0) {
             wm = wm / len;
             const double g = distribution_.D(wm) * distribution_.G(wo, wi) / (4.0 * wo.z * wi.z);
-            f += specularF(dot(wo, wm), wl) * static_cast<float>(g);
+            f += specularF(dot(wo, wm), o.lanes) * static_cast<float>(g);
         }
     }
     return f;
 }
 
-double CoatedDiffuseMaterial::pdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
-                                  const SampledWavelengths& wl) const {
-    if (!(wo.z > 0) || !(wi.z > 0)) return 0.0;
-    const double p_spec = specularProbability(at, wo.z, wl);
-    double pdf = (1.0 - p_spec) * cosineHemispherePdf(wi.z);
+double CoatedDiffuseMaterial::pdf(const Outgoing& o, const Vec3& wo, const Vec3& wi) const {
+    double pdf = (1.0 - o.p_specular) * cosineHemispherePdf(wi.z);
     if (!distribution_.effectivelySmooth()) {
         Vec3 wm = wo + wi;
         const double len = length(wm);
         if (len > 0) {
             wm = wm / len;
-            pdf += p_spec * distribution_.visibleD(wo, wm) / (4.0 * std::abs(dot(wo, wm)));
+            pdf += o.p_specular * distribution_.visibleD(wo, wm) / (4.0 * std::abs(dot(wo, wm)));
         }
     }
     return pdf;
+}
+
+SampledSpectrum CoatedDiffuseMaterial::eval(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
+                                            const SampledWavelengths& wl) const {
+    if (!(wo.z > 0) || !(wi.z > 0)) return {};
+    return eval(outgoing(at, wo.z, wl), wo, wi);
+}
+
+double CoatedDiffuseMaterial::pdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
+                                  const SampledWavelengths& wl) const {
+    if (!(wo.z > 0) || !(wi.z > 0)) return 0.0;
+    return pdf(outgoing(at, wo.z, wl), wo, wi);
 }
 
 BsdfSample CoatedDiffuseMaterial::sample(const ShadingPoint& at, const Vec3& wo,
@@ -243,12 +265,12 @@ BsdfSample CoatedDiffuseMaterial::sample(const ShadingPoint& at, const Vec3& wo,
                                          double u2) const {
     BsdfSample s;
     if (!(wo.z > 0)) return s;
-    const double p_spec = specularProbability(at, wo.z, wl);
-    if (uc < p_spec) {
+    const Outgoing o = outgoing(at, wo.z, wl);
+    if (uc < o.p_specular) {
         if (distribution_.effectivelySmooth()) {
             s.wi = Vec3(-wo.x, -wo.y, wo.z);
-            s.f = specularF(wo.z, wl) * static_cast<float>(1.0 / wo.z);
-            s.pdf = p_spec;
+            s.f = specularF(wo.z, o.lanes) * static_cast<float>(1.0 / wo.z);
+            s.pdf = o.p_specular;
             s.flags = kBsdfReflection | kBsdfSpecular;
             return s;
         }
@@ -261,9 +283,9 @@ BsdfSample CoatedDiffuseMaterial::sample(const ShadingPoint& at, const Vec3& wo,
         if (!(s.wi.z > 0)) return BsdfSample{};
         s.flags = kBsdfReflection | kBsdfDiffuse;
     }
-    s.pdf = pdf(at, wo, s.wi, wl);
+    s.pdf = pdf(o, wo, s.wi);
     if (!(s.pdf > 0) || !std::isfinite(s.pdf)) return BsdfSample{};
-    s.f = eval(at, wo, s.wi, wl);
+    s.f = eval(o, wo, s.wi);
     return s;
 }
 

@@ -42,6 +42,8 @@
 // | optical depth | 1 | >= 0, default 0 (clear); may vary with lambda |
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -78,22 +80,49 @@ class CoatedDiffuseMaterial final : public Material {
         std::vector<double> e;               // E(mu_j), mu_j = j / (kCosines - 1)
         double k = 1, fbar = 0, escape = 1;  // K, Fbar, X
     };
+    // The coating at one wavelength: its index and optical depth, the two tables around it and
+    // K, Fbar and X interpolated between them. Found once per lane and call.
+    // (No default values: an array of them is filled lane by lane, never zeroed first.)
+    struct Coating {
+        double lambda_nm, eta, tau;
+        const Table *a, *b;
+        double t;  // between a and b
+        double k, fbar, escape;
+    };
+    using Lanes = std::array<Coating, SampledWavelengths::N>;
+    // What eval, pdf and sample need of wo, per lane: the coating, the factor
+    // rho (1 - E(mu_o)) X / (pi K (1 - rho Fbar)) of f_d, 1 / mu_t of wo (for T(mu_o), 0 for a
+    // clear coating); and the probability of choosing the specular lobe. sample() finds it once
+    // for its pdf and its value.
+    struct Outgoing {
+        Lanes lanes;
+        std::array<double, SampledWavelengths::N> diffuse_factor, inverse_cos_t_o;
+        double p_specular;
+    };
     static constexpr int kCosines = 32;
-    double coatingReflectance(double cos, double lambda_nm) const;
+    double coatingReflectance(double cos, double eta, double lambda_nm) const;
+    // 1 / mu_t, the refracted cosine of outside cosine mu; infinite beyond the critical angle.
+    static double inverseRefractedCos(double mu, double eta);
+    static double transmittance(const Coating& c, double mu);
     Table tabulate(double lambda_nm) const;
-    const Table& tableAt(double lambda_nm, double* t, const Table** next) const;
-    double lookupE(double mu, double lambda_nm) const;
-    SampledSpectrum specularF(double cos, const SampledWavelengths& wl) const;
-    double specularProbability(const ShadingPoint& at, double mu_o,
-                               const SampledWavelengths& wl) const;
-    SampledSpectrum diffuse(const ShadingPoint& at, double mu_o, double mu_i,
-                            const SampledWavelengths& wl) const;
+    Coating coatingAt(double lambda_nm) const;
+    Lanes lanesAt(const SampledWavelengths& wl) const;
+    double specularAlbedo(const Coating& c, double mu) const;  // E(mu)
+    SampledSpectrum specularF(double cos, const Lanes& lanes) const;
+    Outgoing outgoing(const ShadingPoint& at, double mu_o, const SampledWavelengths& wl) const;
+    SampledSpectrum diffuse(const Outgoing& o, double mu_i) const;
+    // For wo.z > 0 and wi.z > 0.
+    SampledSpectrum eval(const Outgoing& o, const Vec3& wo, const Vec3& wi) const;
+    double pdf(const Outgoing& o, const Vec3& wo, const Vec3& wi) const;
 
     SpectrumTextureRef albedo_, ior_, optical_depth_;  // optical_depth_ may be null
     TrowbridgeReitz distribution_;
     std::optional<ThinFilm> film_;
     double min_nm_, step_nm_;
     std::vector<Table> tables_;  // one if nothing varies with wavelength
+    // The index and optical depth when they are the same at every wavelength (and point), so
+    // that a lane's coating is found without evaluating them; NaN when they vary.
+    double constant_eta_ = NAN, constant_tau_ = NAN;
     // Rough coats: per tabulated cosine, each visible-normal stratum that reflects above the
     // surface, as wo . wm and G(wo, wi) / G1(wo).
     struct Facet {
