@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "spectral/constants.h"
+#include "geometry/sin_cos.h"
 
 namespace candela {
 
@@ -19,7 +20,9 @@ Vec3 equalAreaSquareToSphere(SquarePoint p) {
     const double z = std::copysign(1.0 - r * r, from_equator);
     // The ring at height z has radius sqrt(1 - z^2) = r sqrt(2 - r^2).
     const double ring = r * std::sqrt(std::max(0.0, 2.0 - r * r));
-    return {std::copysign(std::cos(phi), a) * ring, std::copysign(std::sin(phi), b) * ring, z};
+    double sin_phi, cos_phi;
+    sinCos(phi, &sin_phi, &cos_phi);
+    return {std::copysign(cos_phi, a) * ring, std::copysign(sin_phi, b) * ring, z};
 }
 
 SquarePoint equalAreaSphereToSquare(const Vec3& d_in) {

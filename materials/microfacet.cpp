@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "spectral/constants.h"
+#include "geometry/sin_cos.h"
 
 namespace candela {
 
@@ -95,8 +96,10 @@ Vec3 TrowbridgeReitz::sampleVisibleNormal(const Vec3& w_in, double u1, double u2
     // projected area is uniform) ...
     const double r = std::sqrt(u1);
     const double phi = 2.0 * kPi * u2;
-    const double p1 = r * std::cos(phi);
-    double p2 = r * std::sin(phi);
+    double sin_phi, cos_phi;
+    sinCos(phi, &sin_phi, &cos_phi);
+    const double p1 = r * cos_phi;
+    double p2 = r * sin_phi;
     // ... warped onto the visible projection: the full half-disk in front plus the half-ellipse
     // of the hemisphere's lower rim, whose minor axis shrinks by (1 + cos) / 2.
     const double h = std::sqrt(std::max(0.0, 1.0 - p1 * p1));

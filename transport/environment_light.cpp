@@ -8,6 +8,7 @@
 #include "spectral/named_spectra.h"
 #include "spectral/photometry.h"
 #include "spectral/rgb_colorspace.h"
+#include "geometry/sin_cos.h"
 
 namespace candela {
 namespace {
@@ -119,7 +120,9 @@ Vec3 EnvironmentLight::directionIn(int x, int y, double fx, double fy) const {
     const double cos_theta =
         std::clamp(row_cos_[y] + fy * (row_cos_[y + 1] - row_cos_[y]), -1.0, 1.0);
     const double sin_theta = std::sqrt(std::max(0.0, 1 - cos_theta * cos_theta));
-    return {sin_theta * std::sin(phi), -sin_theta * std::cos(phi), cos_theta};
+    double sin_phi, cos_phi;
+    sinCos(phi, &sin_phi, &cos_phi);
+    return {sin_theta * sin_phi, -sin_theta * cos_phi, cos_theta};
 }
 
 SampledSpectrum EnvironmentLight::radianceOfPixel(const EnvironmentPixel& px,
