@@ -23,6 +23,15 @@ std::string xy(const Chromaticity& c) {
 
 }  // namespace
 
+bool isRec709Chromaticities(const std::array<double, 8>& xy) {
+    const RgbColorSpace& rec = rec709();
+    const double reference[8] = {rec.red.x,  rec.red.y,  rec.green.x, rec.green.y,
+                                 rec.blue.x, rec.blue.y, rec.white.x, rec.white.y};
+    for (int i = 0; i < 8; ++i)
+        if (!(std::abs(xy[i] - reference[i]) <= kRec709ChromaticityTolerance)) return false;
+    return true;
+}
+
 std::string ImagePrimaries::description() const {
     return "primaries R " + xy(space.red) + " G " + xy(space.green) + " B " + xy(space.blue) +
            ", white " + xy(space.white);
@@ -47,32 +56,18 @@ std::optional<ImagePrimaries> imagePrimaries(const ImageFile& file, const std::s
         }
     const Chromaticity red{c[0], c[1]}, green{c[2], c[3]}, blue{c[4], c[5]}, white{c[6], c[7]};
 
+    if (isRec709Chromaticities({c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]}))
+        return std::nullopt;
     const RgbColorSpace& rec = rec709();
-    const double reference[8] = {rec.red.x,  rec.red.y,  rec.green.x, rec.green.y,
-                                 rec.blue.x, rec.blue.y, rec.white.x, rec.white.y};
-    bool is_rec709 = true;
-    for (int i = 0; i < 8; ++i)
-        if (!(std::abs(c[i] - reference[i]) <= kRec709ChromaticityTolerance)) is_rec709 = false;
-    if (is_rec709) return std::nullopt;
 
     ImagePrimaries p;
     try {
         p.space = makeRgbColorSpace(path, red, green, blue, white);
     } catch (const InputError& e) {
-        // rgb_colorspace.cpp's message says which (white y <= 0, collinear primaries).
+        // rgb_colorspace.cpp's message says which (white y <= 0, collinear primaries, the white
+        // outside the primaries' triangle).
         fail(path, "is degenerate: R " + xy(red) + " G " + xy(green) + " B " + xy(blue) +
                        ", white " + xy(white) + ": " + e.what());
-    }
-    // rgb_to_xyz = P diag(S) with P's columns (x, y, 1 - x - y): column j sums to S_j, the
-    // white's barycentric weight on primary j (times X + Y + Z of the white). A weight <= 0 puts
-    // the white outside the triangle, where (1, 1, 1) would need a negative primary.
-    for (int j = 0; j < 3; ++j) {
-        const double s_j =
-            p.space.rgb_to_xyz.m[0][j] + p.space.rgb_to_xyz.m[1][j] + p.space.rgb_to_xyz.m[2][j];
-        if (!(s_j > 0))
-            fail(path, "is degenerate: its white " + xy(white) +
-                           " lies outside the triangle of its primaries R " + xy(red) + " G " +
-                           xy(green) + " B " + xy(blue));
     }
     p.to_rec709 = rgbConversionMatrix(p.space, rec, CatMethod::Bradford);
     return p;

@@ -13,6 +13,7 @@
 // looked at the attribute.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -31,6 +32,10 @@ struct ImagePrimaries {
 
 // Within this distance in x and y of every Rec.709 / D65 number a file counts as Rec.709.
 inline constexpr double kRec709ChromaticityTolerance = 1e-4;
+
+// Whether red, green, blue and white x, y (in that order) are Rec.709's and D65's to within
+// kRec709ChromaticityTolerance: the one test of "Rec.709 as stored" for every reader.
+bool isRec709Chromaticities(const std::array<double, 8>& xy);
 
 // nullopt when `file` is Rec.709 as stored (above). InputError "<path>: the \"chromaticities\"
 // attribute ..." when the attribute is not 8 finite numbers, the white has y <= 0, the primaries

@@ -26,6 +26,7 @@
 #include <thread>
 
 #include "picture_io/atomic_file.h"
+#include "picture_io/image_primaries.h"
 #include "spectral/constants.h"
 #include "spectral/error.h"
 
@@ -107,12 +108,8 @@ Imf::Chromaticities rec709Chromaticities() {
 }
 
 bool isRec709(const Imf::Chromaticities& c) {
-    const Imf::Chromaticities r = rec709Chromaticities();
-    auto near = [](const Imath::V2f& a, const Imath::V2f& b) {
-        return std::abs(a.x - b.x) < 1e-4f && std::abs(a.y - b.y) < 1e-4f;
-    };
-    return near(c.red, r.red) && near(c.green, r.green) && near(c.blue, r.blue) &&
-           near(c.white, r.white);
+    return isRec709Chromaticities(
+        {c.red.x, c.red.y, c.green.x, c.green.y, c.blue.x, c.blue.y, c.white.x, c.white.y});
 }
 
 struct ChannelRef {
@@ -175,8 +172,9 @@ void writeExr(const std::string& path, int width, int height, const SpectralImag
     if (chromaticities) Imf::addChromaticities(header, rec709Chromaticities());
     if (rgb_space) {
         auto v = [](const Chromaticity& c) { return Imath::V2f(float(c.x), float(c.y)); };
-        Imf::addChromaticities(header, Imf::Chromaticities(v(rgb_space->red), v(rgb_space->green),
-                                                           v(rgb_space->blue), v(rgb_space->white)));
+        Imf::addChromaticities(
+            header, Imf::Chromaticities(v(rgb_space->red), v(rgb_space->green), v(rgb_space->blue),
+                                        v(rgb_space->white)));
     }
 
     Imf::FrameBuffer fb;
@@ -589,7 +587,8 @@ ExrPlanes readExrPlanes(const std::string& path) {
         if (Imf::hasChromaticities(header)) {
             const Imf::Chromaticities& c = Imf::chromaticities(header);
             auto xy = [](const Imath::V2f& v) { return Chromaticity{v.x, v.y}; };
-            out.chromaticities = std::array<Chromaticity, 4>{xy(c.red), xy(c.green), xy(c.blue), xy(c.white)};
+            out.chromaticities =
+                std::array<Chromaticity, 4>{xy(c.red), xy(c.green), xy(c.blue), xy(c.white)};
         }
         return out;
     } catch (const std::exception& e) {

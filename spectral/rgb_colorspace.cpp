@@ -39,6 +39,13 @@ Mat3 rgbToXyzMatrix(const Chromaticity& red, const Chromaticity& green, const Ch
             "RGB colour space: the three primaries are collinear; no RGB <-> XYZ matrix");
     const Vec3d w = unitLuminanceXyz(white, "white");
     const Vec3d s = p.inverse() * w;  // S = P^-1 W
+    // Column j of P diag(S) sums to S_j, the white's barycentric weight on primary j (times
+    // X + Y + Z of the white). A weight <= 0 puts the white outside the triangle, where
+    // (1, 1, 1) would need a negative amount of a primary: no RGB space has that white.
+    for (int j = 0; j < 3; ++j)
+        if (!(s[j] > 0))
+            throw InputError(
+                "RGB colour space: the white lies outside the triangle of the primaries");
     Mat3 m;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) m.m[i][j] = p.m[i][j] * s[j];  // P diag(S)

@@ -42,7 +42,8 @@ struct RgbColorSpace {
 };
 
 // SMPTE RP 177 normalised primary matrix. Throws InputError when a chromaticity has y <= 0 where
-// it is needed (the white), or when the primaries are collinear (no matrix exists).
+// it is needed (the white), when the primaries are collinear (no matrix exists), or when the
+// white lies outside their triangle (no positive mix of them makes it).
 Mat3 rgbToXyzMatrix(const Chromaticity& red, const Chromaticity& green, const Chromaticity& blue,
                     const Chromaticity& white);
 

@@ -112,6 +112,15 @@ TEST_CASE("RGB colour spaces by name - bad names and bad primaries are InputErro
     // Collinear primaries have no matrix.
     CHECK_THROWS_AS(rgbToXyzMatrix({0.1, 0.1}, {0.2, 0.2}, {0.3, 0.3}, kWhiteD65), InputError);
     CHECK_THROWS_AS(rgbToXyzMatrix({0.64, 0.33}, {0.3, 0.6}, {0.15, 0.06}, {0.3, 0.0}), InputError);
+    // A white beyond the red primary (x 0.70 > 0.64), and one just across the red-green edge
+    // (which passes through (0.47, 0.465)), are outside the triangle; D65 and ACES AP0's white
+    // (whose blue primary has y < 0) are inside.
+    CHECK_THROWS_WITH(rgbToXyzMatrix({0.64, 0.33}, {0.3, 0.6}, {0.15, 0.06}, {0.70, 0.25}),
+                      Catch::Contains("outside the triangle"));
+    CHECK_THROWS_AS(rgbToXyzMatrix({0.64, 0.33}, {0.3, 0.6}, {0.15, 0.06}, {0.47, 0.47}),
+                    InputError);
+    CHECK_NOTHROW(rgbToXyzMatrix({0.64, 0.33}, {0.3, 0.6}, {0.15, 0.06}, kWhiteD65));
+    CHECK_NOTHROW(rgbToXyzMatrix({0.7347, 0.2653}, {0.0, 1.0}, {0.0001, -0.0770}, kWhiteAces));
 }
 
 TEST_CASE("rgbConversionMatrix: ACEScg to Rec.709 is Bradford between the published matrices",
