@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace candela::test {
 
@@ -87,5 +89,39 @@ inline std::set<std::string> listing(const fs::path& folder) {
 inline fs::path fixture(const std::string& name) {
     return fs::path(CANDELA_TEST_DATA_DIR) / "app" / name;
 }
+
+// The tiny.json fixture scene (a quad.obj mesh under a light, with a camera and sensors).
+inline nlohmann::json tinyScene() {
+    std::ifstream in(fixture("tiny.json"));
+    return nlohmann::json::parse(in);
+}
+
+inline void writeText(const fs::path& path, const std::string& text) {
+    fs::create_directories(path.parent_path());
+    std::ofstream(path) << text;
+}
+
+// Writes `scene` as dir.work/name with the quad.obj fixture beside it (or in `obj_folder` below
+// it), so that scenes built from tiny.json find their mesh.
+inline fs::path writeScene(const TempDir& dir, const nlohmann::json& scene,
+                           const std::string& name = "scene.json",
+                           const std::string& obj_folder = "") {
+    const fs::path path = dir.work / name;
+    writeText(path, scene.dump(2) + "\n");
+    const fs::path obj_dir = path.parent_path() / obj_folder;
+    fs::create_directories(obj_dir);
+    fs::copy_file(fixture("quad.obj"), obj_dir / "quad.obj", fs::copy_options::overwrite_existing);
+    return path;
+}
+
+// `candela ARGS`, which must succeed and print JSON: the parsed standard output.
+inline nlohmann::json runJson(const TempDir& dir, const std::string& args) {
+    const Run r = cli(args, dir);
+    INFO("candela " << args << "\nstderr: " << r.err);
+    REQUIRE(r.exit_code == 0);
+    return nlohmann::json::parse(r.out);
+}
+
+inline std::vector<double> numbers(const nlohmann::json& a) { return a.get<std::vector<double>>(); }
 
 }  // namespace candela::test

@@ -89,19 +89,6 @@ json pointLightScene() {
                {"direction", {0, -1, 0}}}}}};
 }
 
-void writeScene(const TempDir& dir, const json& scene, const std::string& name = "scene.json") {
-    std::ofstream(dir.work / name) << scene.dump(2) << "\n";
-}
-
-json runJson(const TempDir& dir, const std::string& args) {
-    const Run r = cli(args, dir);
-    INFO("candela " << args << "\nstderr: " << r.err);
-    REQUIRE(r.exit_code == 0);
-    return json::parse(r.out);
-}
-
-std::vector<double> numbers(const json& a) { return a.get<std::vector<double>>(); }
-
 double mean(const std::vector<double>& v) {
     double s = 0;
     for (double x : v) s += x;

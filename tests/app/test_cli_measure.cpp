@@ -28,16 +28,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-json tinyScene() {
-    std::ifstream in(fixture("tiny.json"));
-    return json::parse(in);
-}
-
-void writeScene(const TempDir& dir, const json& scene, const std::string& name = "scene.json") {
-    std::ofstream(dir.work / name) << scene.dump(2) << "\n";
-    fs::copy_file(fixture("quad.obj"), dir.work / "quad.obj", fs::copy_options::overwrite_existing);
-}
-
 // `candela measure` on `scene`, which must succeed; returns the parsed stdout.
 json measure(const TempDir& dir, const json& scene, const std::string& options = "") {
     writeScene(dir, scene);
@@ -60,8 +50,6 @@ json pointLightScene(const json& points) {
         {"sensors",
          {{{"name", "meter"}, {"type", "irradiance"}, {"normal", {0, 1, 0}}, {"points", points}}}}};
 }
-
-std::vector<double> numbers(const json& a) { return a.get<std::vector<double>>(); }
 
 }  // namespace
 

@@ -1,10 +1,10 @@
 // `candela render` end to end (SPEC.md sections 2, 3 and 4): runs the built binary
 // (CANDELA_BINARY) on tiny scenes (8x8 pixels, 4 spp) written to a scratch folder, then checks
 // the exit code, the files it leaves, the last stdout line, the EXR layout read back through
-// picture_io/spectral_exr.h and the PNGs decoded by png_decode.h: the picture's pixels against the sRGB
-// encoding of known linear values, its exposure and the false-colour map (sensors' own spp and
-// lux maps: test_cli_sensors.cpp). Bad input must exit 2 with one message naming the file (and key path and
-// line) and leave no file behind, not even a temporary; other failures exit 1.
+// picture_io/spectral_exr.h and the PNGs decoded by png_decode.h: the picture's pixels against the
+// sRGB encoding of known linear values, its exposure and the false-colour map (sensors' own spp and
+// lux maps: test_cli_sensors.cpp). Bad input must exit 2 with one message naming the file (and key
+// path and line) and leave no file behind, not even a temporary; other failures exit 1.
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -43,27 +43,6 @@ std::string describe(const std::set<std::string>& files) {
     return s;
 }
 
-json tinyScene() {
-    std::ifstream in(fixture("tiny.json"));
-    return json::parse(in);
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-}
-
-// Writes `scene` as dir/name with quad.obj beside it (or in `obj_folder` below it).
-fs::path writeScene(const TempDir& dir, const json& scene, const std::string& name = "tiny.json",
-                    const std::string& obj_folder = "") {
-    const fs::path path = dir.work / name;
-    writeText(path, scene.dump(2) + "\n");
-    const fs::path obj_dir = path.parent_path() / obj_folder;
-    fs::create_directories(obj_dir);
-    fs::copy_file(fixture("quad.obj"), obj_dir / "quad.obj", fs::copy_options::overwrite_existing);
-    return path;
-}
-
 double mean(const std::vector<float>& v) {
     double s = 0;
     for (float x : v) s += x;
@@ -74,7 +53,7 @@ double mean(const std::vector<float>& v) {
 
 TEST_CASE("render writes the EXR and PNG and sensor JSON named in outputs", "[io]") {
     TempDir dir;
-    writeScene(dir, tinyScene());
+    writeScene(dir, tinyScene(), "tiny.json");
     const Run r = cli("render tiny.json --quiet", dir);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
@@ -107,7 +86,7 @@ TEST_CASE("render writes the EXR and PNG and sensor JSON named in outputs", "[io
 
 TEST_CASE("render EXR has the spectral layout and the derived planes and their headers", "[io]") {
     TempDir dir;
-    writeScene(dir, tinyScene());
+    writeScene(dir, tinyScene(), "tiny.json");
     const Run r = cli("render tiny.json --quiet", dir);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
@@ -227,7 +206,7 @@ TEST_CASE("render of a sensors-only scene writes only the sensor JSON", "[io]") 
     TempDir dir;
     json scene = tinyScene();
     scene.erase("camera");
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     const Run r = cli("render tiny.json --quiet", dir);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
@@ -237,7 +216,7 @@ TEST_CASE("render of a sensors-only scene writes only the sensor JSON", "[io]") 
 
 TEST_CASE("render --spp and --seed override the scene and reach the EXR header", "[io]") {
     TempDir dir;
-    writeScene(dir, tinyScene());
+    writeScene(dir, tinyScene(), "tiny.json");
     const Run r = cli("render tiny.json --spp 2 --seed 7 --threads 1 --quiet", dir);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
@@ -251,7 +230,7 @@ TEST_CASE("convert --to luminance of a render agrees with its luminance plane on
     // The render's `luminance` plane integrates V(l) against every sample's wavelengths; convert
     // integrates the 10 nm binned spectrum. Their image means agree to the binning error.
     TempDir dir;
-    writeScene(dir, tinyScene());
+    writeScene(dir, tinyScene(), "tiny.json");
     REQUIRE(cli("render tiny.json --quiet", dir).exit_code == 0);
     const Run c = cli("convert tiny.exr --to luminance -o lum.exr", dir);
     INFO(c.err);
@@ -432,8 +411,8 @@ TEST_CASE("render's false-colour map: the brightest pixel at the top colour, and
     const LegendCensus legend = legendCensus(fc);
     CHECK(legend.text > 50);
     CHECK(legend.colour > 12 * 100);  // the bar: 1 em (12 px here) wide, most of the height
-    // "cd/m2" in 12 px type (the smallest, picture_io/falsecolor.h): ascenders of c, d to the slash's
-    // tail at least 9 px, five glyphs a little over half an em wide each.
+    // "cd/m2" in 12 px type (the smallest, picture_io/falsecolor.h): ascenders of c, d to the
+    // slash's tail at least 9 px, five glyphs a little over half an em wide each.
     const TextBand unit = unitText(fc);
     INFO("unit text " << unit.width << " x " << unit.height << " px");
     CHECK(unit.height >= 9);
@@ -503,7 +482,7 @@ TEST_CASE("render bad input: an unknown key names its path and line", "[io]") {
     TempDir dir;
     json scene = tinyScene();
     scene["camera"]["fov_degrees"] = 50;
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     // dump(2) puts the camera's keys one per line: find the line of the bad key.
     std::ifstream in(dir.work / "tiny.json");
     int line = 0, bad_line = 0;
@@ -518,7 +497,7 @@ TEST_CASE("render bad input: albedo 1.5 is an error and not clamped", "[io]") {
     TempDir dir;
     json scene = tinyScene();
     scene["materials"]["grey"]["albedo"] = 1.5;
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     expectBadInput(dir, "render tiny.json --quiet", {"tiny.json:", "materials.grey.albedo"});
 }
 
@@ -551,7 +530,7 @@ TEST_CASE("render bad input: material values (metal, roughness, ior, film, absor
         TempDir dir;
         json scene = tinyScene();
         scene["materials"]["grey"] = c.material;
-        writeScene(dir, scene);
+        writeScene(dir, scene, "tiny.json");
         expectBadInput(dir, "render tiny.json --quiet", {"tiny.json:", c.key, c.also});
     }
 }
@@ -560,7 +539,7 @@ TEST_CASE("render bad input: a light with two amounts", "[io]") {
     TempDir dir;
     json scene = tinyScene();
     scene["lights"][1]["flux"] = {{"value", 100}, {"unit", "lm"}};
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     expectBadInput(dir, "render tiny.json --quiet", {"tiny.json:", "lights[1]"});
 }
 
@@ -568,7 +547,7 @@ TEST_CASE("render bad input: a mesh file that does not exist", "[io]") {
     TempDir dir;
     json scene = tinyScene();
     scene["shapes"][0]["file"] = "missing.obj";
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     expectBadInput(dir, "render tiny.json --quiet",
                    {"tiny.json:", "shapes[0].file", "missing.obj"});
 }
@@ -577,7 +556,7 @@ TEST_CASE("render bad input: an OBJ face index out of range", "[io]") {
     TempDir dir;
     json scene = tinyScene();
     scene["shapes"][0]["file"] = "bad_index.obj";
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     fs::copy_file(fixture("bad_index.obj"), dir.work / "bad_index.obj");
     expectBadInput(dir, "render tiny.json --quiet", {"shapes[0]", "bad_index.obj"});
 }
@@ -588,7 +567,7 @@ TEST_CASE("render bad input: an OBJ error names the OBJ's line", "[io]") {
     TempDir dir;
     json scene = tinyScene();
     scene["shapes"][0]["file"] = "bad_index.obj";
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     fs::copy_file(fixture("bad_index.obj"), dir.work / "bad_index.obj");
     const Run r = cli("render tiny.json --quiet", dir);
     INFO(r.err);
@@ -600,7 +579,7 @@ TEST_CASE("render bad input leaves an existing output untouched", "[io]") {
     TempDir dir;
     json scene = tinyScene();
     scene["materials"]["grey"]["albedo"] = {{"nm", {400, 700}}, {"values", {0.5, 1.01}}};
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     writeText(dir.work / "tiny.exr", "an earlier render\n");
     expectBadInput(dir, "render tiny.json --quiet", {"tiny.json:", "materials.grey.albedo"});
     std::ifstream in(dir.work / "tiny.exr");
@@ -611,13 +590,13 @@ TEST_CASE("render bad input leaves an existing output untouched", "[io]") {
 
 TEST_CASE("render bad input: --spp 0", "[io]") {
     TempDir dir;
-    writeScene(dir, tinyScene());
+    writeScene(dir, tinyScene(), "tiny.json");
     expectBadInput(dir, "render tiny.json --spp 0 --quiet", {"spp"});
 }
 
 TEST_CASE("render bad input: an unknown option", "[io]") {
     TempDir dir;
-    writeScene(dir, tinyScene());
+    writeScene(dir, tinyScene(), "tiny.json");
     expectBadInput(dir, "render tiny.json --bogus --quiet", {"--bogus"});
 }
 
@@ -626,7 +605,7 @@ TEST_CASE("render bad input: neither camera nor sensors", "[io]") {
     json scene = tinyScene();
     scene.erase("camera");
     scene.erase("sensors");
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     expectBadInput(dir, "render tiny.json --quiet", {"tiny.json"});
 }
 
@@ -636,7 +615,7 @@ TEST_CASE("render into a folder that does not exist exits 1 and leaves nothing",
     TempDir dir;
     json scene = tinyScene();
     scene["outputs"]["exr"] = "no/such/folder/tiny.exr";
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     const std::set<std::string> before = listing(dir.work);
     const Run r = cli("render tiny.json --quiet", dir);
     INFO(r.err);
@@ -650,7 +629,7 @@ TEST_CASE("render into a folder that does not exist exits 1 and leaves nothing",
 
 TEST_CASE("render -o into a folder that does not exist exits 1 and leaves nothing", "[io]") {
     TempDir dir;
-    writeScene(dir, tinyScene());
+    writeScene(dir, tinyScene(), "tiny.json");
     const std::set<std::string> before = listing(dir.work);
     const Run r = cli("render tiny.json -o nowhere/x.exr --quiet", dir);
     INFO(r.err);
@@ -665,7 +644,7 @@ TEST_CASE("render whose last output cannot be written leaves no output at all", 
     TempDir dir;
     json scene = tinyScene();
     scene["outputs"]["sensors"] = "no/such/folder/tiny.sensors.json";
-    writeScene(dir, scene);
+    writeScene(dir, scene, "tiny.json");
     const std::set<std::string> before = listing(dir.work);
     const Run r = cli("render tiny.json --quiet", dir);
     INFO(r.err);

@@ -30,19 +30,7 @@ using nlohmann::json;
 
 using namespace candela::test;
 
-namespace {
-
-// The scene as JSON text at dir/name, with the quad.obj fixture next to it (as test_cli_render).
-fs::path writeScene(const TempDir& dir, const json& scene, const std::string& name) {
-    const fs::path path = dir.work / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << scene.dump(2) << "\n";
-    fs::copy_file(fixture("quad.obj"), path.parent_path() / "quad.obj",
-                  fs::copy_options::overwrite_existing);
-    return path;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 // ---- sensors: their own spp, lux maps ------------------------------------------------------
 
@@ -180,8 +168,8 @@ TEST_CASE("render writes a grid's luxmap: its cells in place, on a linear scale,
     const std::vector<double> lux = floor["illuminance_lx"].get<std::vector<double>>();
     REQUIRE(lux.size() == 12);
 
-    // picture_io/lux_map.h: blocks of max(8, ceil(320 / nu)) = 80 px, so the map is 320 x 240, with the
-    // legend panel on the right.
+    // picture_io/lux_map.h: blocks of max(8, ceil(320 / nu)) = 80 px, so the map is 320 x 240, with
+    // the legend panel on the right.
     const Picture map = readPng(dir.work / "project" / "maps" / "floor.lux.png");
     const int block = 80;
     CHECK(mapWidth(map) == 4 * block);

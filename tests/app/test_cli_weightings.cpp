@@ -89,20 +89,6 @@ const json kGrid = {{"grid",
                       {"nu", 4},
                       {"nv", 3}}}};
 
-void writeScene(const TempDir& dir, const json& scene, const std::string& name = "scene.json") {
-    std::ofstream(dir.work / name) << scene.dump(2) << "\n";
-}
-
-// `candela ARGS` that must succeed and print JSON.
-json runJson(const TempDir& dir, const std::string& args) {
-    const Run r = cli(args, dir);
-    INFO("candela " << args << "\nstderr: " << r.err);
-    REQUIRE(r.exit_code == 0);
-    return json::parse(r.out);
-}
-
-std::vector<double> numbers(const json& a) { return a.get<std::vector<double>>(); }
-
 }  // namespace
 
 // ------------------------------------------------------------------ compare --equal
