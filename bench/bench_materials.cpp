@@ -3,7 +3,9 @@
 // slightly rough gold sphere in place of the tall block and the tiled sphere
 // (data/scenes/showcase/cornell_glass_metal.json). Both render in the same run, at the same spp
 // and thread count, alternately; each figure is the best of --repeat renders, so another process
-// stealing a core now and then does not decide the ratio. Never asserted anywhere.
+// stealing a core now and then does not decide the ratio. Never asserted anywhere. --variant
+// takes another box instead, e.g. bench/scenes/cornell_coated.json (every surface coated_diffuse:
+// rough, absorbing coats and a smooth clear floor).
 //
 //   build/bench/bench_materials [--spp N] [--threads N] [--repeat N] [--diffuse A.json]
 //                               [--variant B.json]
@@ -94,8 +96,8 @@ int main(int argc, char** argv) {
     std::printf("best of %d renders each, %s threads\n", repeat,
                 threads > 0 ? std::to_string(threads).c_str() : "all");
     print("diffuse", diffuse, spp, d);
-    print("glass+au", variant, spp, v);
-    std::printf("ratio     glass+metal / diffuse: samples/s %.2f, rays/s %.2f, rays/sample %.2f\n",
+    print("variant", variant, spp, v);
+    std::printf("ratio     variant / diffuse: samples/s %.2f, rays/s %.2f, rays/sample %.2f\n",
                 v.samples_per_s / d.samples_per_s, v.rays_per_s / d.rays_per_s,
                 v.rays_per_sample / d.rays_per_sample);
     return 0;
