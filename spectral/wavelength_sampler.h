@@ -23,7 +23,8 @@ class WavelengthSampler {
     // pdf 0 (carry nothing), for scenes that ask for fewer wavelengths per path.
     WavelengthSampler(double min_nm, double max_nm, int active_lanes = SampledWavelengths::N);
 
-    // lane_step s in (0, 1); 0 means 1 / active lanes.
+    // u in [0, 1) (any finite u is wrapped into it); lane_step s in (0, 1); 0 means 1 / active
+    // lanes.
     SampledWavelengths sample(double u, double lane_step = 0) const;
     double pdf_per_nm(double lambda_nm) const;
     double min_nm() const { return min_nm_; }

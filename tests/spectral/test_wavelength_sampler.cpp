@@ -220,4 +220,17 @@ TEST_CASE("wavelength sampler: every drawn wavelength lies in the cell whose pdf
             CHECK(mismatched == 0);
         }
     }
+    // A range of one cell (0.3 nm), and u just below 0, which wraps to just below 1.
+    const WavelengthSampler one_cell(500, 500.3);
+    for (double u : {0.0, 0.5, 0x1.fffffffffffffp-1, -1e-17}) {
+        const SampledWavelengths wl = one_cell.sample(u);
+        for (int i = 0; i < 4; ++i) {
+            CHECK(wl.lambda_nm(i) >= 500);
+            CHECK(wl.lambda_nm(i) <= 500.3);
+            CHECK(wl.pdf(i) == Approx(1 / 0.3).epsilon(1e-6));
+        }
+    }
+    const SampledWavelengths below = WavelengthSampler(360, 830).sample(-1e-17);
+    CHECK(below.lambda_nm(0) <= 830);
+    CHECK(below.lambda_nm(0) > 829);
 }
