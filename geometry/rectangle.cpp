@@ -5,22 +5,35 @@
 // Light sampling: a right-angled one is sampled uniformly in the solid angle it subtends
 // (SphericalRectangle: Urena et al. 2013), pdf = 1 / Omega on both sides, which removes the
 // d^2 / cos variance of area sampling under large, close panels. The strategy is chosen from
-// `ref` and the shape alone, never at random, so pdfSolidAngle reproduces it exactly: area
-// sampling (Shape's default) for skewed parallelograms, for `ref` in the plane, when Omega is
-// below kMinSolidAngle_sr (the sampling map's angles carry absolute, not relative, errors), and
-// when the rectangle is small seen from `ref`: half-diagonal R < kAreaSamplingBelow * h, h the
-// distance of `ref` from the plane. R / h bounds both the angle the rectangle subtends (below
-// 2 atan(R / h)) and how much the area pdf d^2 / (A cos) varies over it.
+// `ref`, the shape and the caller's LightSampling alone, never at random, so pdfSolidAngle
+// reproduces it exactly: area sampling (Shape's default) for skewed parallelograms, for `ref` in
+// the plane, when Omega is below kMinSolidAngle_sr (the sampling map's angles carry absolute, not
+// relative, errors), and, for LightSampling::Economical only, when the rectangle is small seen
+// from `ref`: half-diagonal R < kAreaSamplingBelow * h, h the distance of `ref` from the plane.
+// R / h bounds both the angle the rectangle subtends (below 2 atan(R / h)) and how much the area
+// pdf d^2 / (A cos) varies over it.
 //
-// Why 0.25 (measured, not asserted): solid-angle sampling costs ~120 ns a sample more than area
-// sampling (an atan2, a sincos and a chain of roots), ~20% of the Cornell box's render time on
-// one thread. The variance of one light sample's irradiance estimate, area over solid angle,
-// averaged over receiver orientations and positions up to 5 h off the axis, is 1.04-1.10 at
-// R / h = 0.1, 1.12-1.14 at 0.2, 1.16-1.23 at 0.3, 1.36 at 0.5 and 1.5-1.7 at 1. Up to 0.25 the
-// time saved outweighs the added variance even for direct light alone (sensors in a black
-// room); for camera paths, where indirect light dilutes it, the Cornell box's luminance noise
-// rises by 0.07% while its render time falls by 2-5% (its floor switches to area sampling).
-// Close panels (CIE 171's area source, R / h >= 0.56) keep solid-angle sampling.
+// Why solid angle by default, and 0.5 behind a diffuse bounce (measured, never asserted; one
+// thread, `bench_render --variance 12` = luminance variance over 12 seeds times CPU time, and
+// `candela measure` sensors' squared relative standard error times CPU time):
+// - Under Owen-scrambled Sobol' points a flat integrand converges much faster than 1/sqrt(n).
+//   Solid-angle samples all carry L Omega cos, area samples L A cos cos_l / d^2. So where the
+//   light reaches the image or the sensor directly, solid angle wins however small the light,
+//   though it costs ~120 ns a sample more (an atan2, a sincos and a chain of roots). 1 x 1 m
+//   panel, irradiance sensors in a black room, 16 384 spp: 11x the efficiency at R / h = 0.05,
+//   0.1 and 0.2 on a plane facing the panel, 1.4-1.7x on one tilted 45 degrees. A camera on a
+//   floor under a panel at R / h = 0.18: 9.5x.
+// - Behind a diffuse bounce the path's other dimensions decide the noise, and the cheaper sample
+//   wins where the light is small. The Cornell box camera (16 spp), interleaved runs: solid angle
+//   at every vertex is 7% less efficient than the old rule (area at every vertex where
+//   R / h < 0.25); the rule here (solid angle for the camera's and sensors' own vertices, area
+//   behind a diffuse bounce where R / h < 0.5) is as efficient as the old one (variance +2.3%,
+//   CPU time -2.3%: 1.039 against 1.064 s, minima of 4 runs each), and so is it on the box's
+//   floor and wall sensors, while the black-room sensors above gain 11x.
+// - Up to R / h = 1, area behind the bounce was no better on the Cornell box, and a 2 x 2 m panel
+//   1.5 m above a floor (R / h = 0.94) seen by a sensor through the floor had 4.9x the variance
+//   (tests/transport/test_closed_forms.cpp's "light seen after a diffuse bounce" with the panel
+//   at 1.5 m instead of 3 m: standard error 0.31 against 0.14 at 8192 spp), hence 0.5.
 #include <cmath>
 #include <memory>
 
@@ -56,8 +69,9 @@ class Rectangle final : public Shape {
         return {origin_ + edge_u_ * u1 + edge_v_ * u2, normal_, 1.0 / area_m2_};
     }
 
-    ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2) const override {
-        if (!right_angled_ || small(ref)) return Shape::sampleSolidAngle(ref, u1, u2);
+    ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2,
+                                 LightSampling how) const override {
+        if (!right_angled_ || small(ref, how)) return Shape::sampleSolidAngle(ref, u1, u2);
         const SphericalRectangle sr = spherical(ref);
         if (!useSolidAngle(sr)) return Shape::sampleSolidAngle(ref, u1, u2);
         double s = 0, t = 0;
@@ -67,8 +81,9 @@ class Rectangle final : public Shape {
         return {origin_ + edge_u_ * s + edge_v_ * t, normal_, 1.0 / sr.solidAngle_sr()};
     }
 
-    double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n) const override {
-        if (!right_angled_ || small(ref)) return Shape::pdfSolidAngle(ref, p, n);
+    double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n,
+                         LightSampling how) const override {
+        if (!right_angled_ || small(ref, how)) return Shape::pdfSolidAngle(ref, p, n);
         const SphericalRectangle sr = spherical(ref);
         if (!useSolidAngle(sr)) return Shape::pdfSolidAngle(ref, p, n);
         return 1.0 / sr.solidAngle_sr();  // uniform over the rectangle's directions, either side
@@ -92,11 +107,12 @@ class Rectangle final : public Shape {
     // comment. The sampling map's angles carry absolute errors of a few 1e-16 rad, 1e-9 of
     // Omega here.
     static constexpr double kMinSolidAngle_sr = 1e-6;
-    // Area sampling where the half-diagonal is below this fraction of ref's distance from the
-    // plane (see the file comment).
-    static constexpr double kAreaSamplingBelow = 0.25;
+    // LightSampling::Economical samples by area where the half-diagonal is below this fraction
+    // of ref's distance from the plane (see the file comment).
+    static constexpr double kAreaSamplingBelow = 0.5;
 
-    bool small(const Vec3& ref) const {
+    bool small(const Vec3& ref, LightSampling how) const {
+        if (how != LightSampling::Economical) return false;
         const double h = dot(ref - origin_, normal_);
         return half_diagonal2_m2_ < kAreaSamplingBelow * kAreaSamplingBelow * h * h;
     }

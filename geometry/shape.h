@@ -25,6 +25,18 @@
 
 namespace candela {
 
+// How a shape is sampled for light seen from a point (sampleSolidAngle and pdfSolidAngle take the
+// same value, so the pdf always matches the sampler):
+// - SolidAngle: uniformly in the solid angle the shape subtends wherever it can (spheres,
+//   right-angled rectangles), the default. Each sample then carries the same radiance times
+//   Omega, a flat integrand that Owen-scrambled Sobol' points integrate far faster than
+//   1/sqrt(n): where the light reaches the image directly it is worth its extra cost many times.
+// - Economical: area sampling where the shape is small seen from the point (a rectangle whose
+//   half-diagonal is below its distance from the plane), solid angle elsewhere. For vertices
+//   behind a diffuse bounce, where the path's other dimensions decide the noise and the cheaper
+//   sample wins (transport/path_tracer.cpp; measured in geometry/rectangle.cpp).
+enum class LightSampling { SolidAngle, Economical };
+
 struct ShapeSample {
     Vec3 point;
     Vec3 normal;     // unit geometric normal at point (the side emission leaves from)
@@ -62,10 +74,13 @@ class Shape {
     virtual double area_m2() const = 0;
     virtual ShapeSample sampleArea(double u1, double u2) const = 0;
     // Default: area sampling converted to solid angle at `ref`. pdf 0 if the sample is edge-on.
-    virtual ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2) const;
-    // The pdf per sr that sampleSolidAngle would give for the point `p` with normal `n` on this
-    // shape, seen from `ref` (for multiple importance sampling of BSDF-sampled hits).
-    virtual double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n) const;
+    virtual ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2,
+                                         LightSampling how = LightSampling::SolidAngle) const;
+    // The pdf per sr that sampleSolidAngle(ref, ., ., how) would give for the point `p` with
+    // normal `n` on this shape, seen from `ref` (for multiple importance sampling of BSDF-sampled
+    // hits).
+    virtual double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n,
+                                 LightSampling how = LightSampling::SolidAngle) const;
     // The unit geometric normal at a surface point given Embree's primitive id and barycentrics.
     virtual Vec3 normalAt(const Vec3& p, unsigned prim_id) const = 0;
     // The unit u tangent at a surface point (orthogonal to normalAt), the x axis of the shading

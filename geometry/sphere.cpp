@@ -25,7 +25,9 @@ class Sphere final : public Shape {
         return {center_ + outward * radius_, oriented(outward), 1.0 / area_m2()};
     }
 
-    ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2) const override {
+    // The visible cone either way (`how` is for rectangles): one sqrt and a sincos.
+    ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2,
+                                 LightSampling) const override {
         double one_minus_cos_max = 0;
         if (!subtendedCone(ref, &one_minus_cos_max)) return Shape::sampleSolidAngle(ref, u1, u2);
         const Vec3 to_center = center_ - ref;
@@ -42,7 +44,8 @@ class Sphere final : public Shape {
         return {center_ + outward * radius_, oriented(outward), conePdf(one_minus_cos_max)};
     }
 
-    double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n) const override {
+    double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n,
+                         LightSampling) const override {
         double one_minus_cos_max = 0;
         if (!subtendedCone(ref, &one_minus_cos_max)) return Shape::pdfSolidAngle(ref, p, n);
         // The cone sampler only produces the near, visible side; the far side has density 0

@@ -5,10 +5,10 @@
 #include <stdexcept>
 
 #include "geometry/equal_area_sphere.h"
+#include "geometry/sin_cos.h"
 #include "spectral/named_spectra.h"
 #include "spectral/photometry.h"
 #include "spectral/rgb_colorspace.h"
-#include "geometry/sin_cos.h"
 
 namespace candela {
 namespace {
@@ -156,7 +156,7 @@ double EnvironmentLight::pdf(const Vec3& wi) const {
 }
 
 LightSample EnvironmentLight::sample(const Vec3&, const Vec3&, const SampledWavelengths& wl,
-                                     double u1, double u2) const {
+                                     double u1, double u2, LightSampling) const {
     LightSample s;
     if (distribution_.empty()) return s;
     const PiecewiseConstant2D::Sample d = distribution_.sample(u1, u2);

@@ -23,7 +23,7 @@ double PointLight::deltaFactor(const Vec3& p, Vec3* wi, double* distance) const 
 }
 
 LightSample PointLight::sample(const Vec3& p, const Vec3&, const SampledWavelengths& wl, double,
-                               double) const {
+                               double, LightSampling) const {
     LightSample s;
     const Vec3 d = position_ - p;
     const double d2 = lengthSquared(d);
@@ -51,7 +51,7 @@ double DistantLight::deltaFactor(const Vec3&, Vec3* wi, double* distance) const 
 }
 
 LightSample DistantLight::sample(const Vec3&, const Vec3&, const SampledWavelengths& wl, double,
-                                 double) const {
+                                 double, LightSampling) const {
     LightSample s;
     s.wi = to_light_;
     s.radiance = irradiance_W_m2_nm_.sample(wl);
@@ -63,8 +63,8 @@ LightSample DistantLight::sample(const Vec3&, const Vec3&, const SampledWaveleng
 DomeLight::DomeLight(const Spectrum& radiance, double min_nm, double max_nm)
     : radiance_W_m2_sr_nm_(radiance, min_nm, max_nm) {}
 
-LightSample DomeLight::sample(const Vec3&, const Vec3&, const SampledWavelengths&, double,
-                              double) const {
+LightSample DomeLight::sample(const Vec3&, const Vec3&, const SampledWavelengths&, double, double,
+                              LightSampling) const {
     // Not light-sampled: a uniform dome would be sampled exactly like the diffuse BSDF (cosine
     // about n), so next-event estimation would only double the rays. BSDF-sampled rays that
     // escape collect it with MIS weight 1 (pdf() returns 0).
@@ -87,12 +87,12 @@ SampledSpectrum AreaLight::emitted(const Vec3& n_light, const Vec3& w_out,
 }
 
 LightSample AreaLight::sample(const Vec3& p, const Vec3&, const SampledWavelengths& wl, double u1,
-                              double u2) const {
+                              double u2, LightSampling how) const {
     LightSample s;
     // Behind a one-sided flat emitter every direction to it leaves its back (emitted() would be
     // zero): skip the sampling, which is most of the cost.
     if (one_sided_plane_ && !(dot(p - plane_point_, plane_normal_) > 0)) return s;
-    const ShapeSample ss = shape_.sampleSolidAngle(p, u1, u2);
+    const ShapeSample ss = shape_.sampleSolidAngle(p, u1, u2, how);
     if (!(ss.pdf > 0)) return s;
     const Vec3 d = ss.point - p;
     const double dist = length(d);
@@ -104,8 +104,9 @@ LightSample AreaLight::sample(const Vec3& p, const Vec3&, const SampledWavelengt
     return s;
 }
 
-double AreaLight::pdf(const Vec3& ref, const Vec3& p_light, const Vec3& n_light) const {
-    return shape_.pdfSolidAngle(ref, p_light, n_light);
+double AreaLight::pdf(const Vec3& ref, const Vec3& p_light, const Vec3& n_light,
+                      LightSampling how) const {
+    return shape_.pdfSolidAngle(ref, p_light, n_light, how);
 }
 
 }  // namespace candela

@@ -141,12 +141,12 @@ bool PathTracer::unoccluded(Ray shadow, const Vec3& wi, const SampledWavelengths
 
 SampledSpectrum PathTracer::directLight(const Vertex& v, const SpectrumTexture* medium,
                                         const SampledWavelengths& wl, Sampler& sampler,
-                                        bool skip_delta) const {
+                                        bool skip_delta, LightSampling how) const {
     SampledSpectrum ld(0.0f);
     for (const auto& light : scene_.lights()) {
         const Sample2D u = sampler.get2D();  // drawn always: dimensions stay aligned
         if (skip_delta && light->isDelta()) continue;
-        const LightSample s = light->sample(v.p, v.shading.n, wl, u.u, u.v);
+        const LightSample s = light->sample(v.p, v.shading.n, wl, u.u, u.v, how);
         if (!(s.pdf > 0) || s.radiance.isZero()) continue;
         const Vec3 wi = v.shading.toLocal(s.wi);
         if (!sidesAgree(v.wo, wi, v.wo_dot_ng, dot(v.ng, s.wi))) continue;
@@ -168,8 +168,9 @@ SampledSpectrum PathTracer::directLight(const Vertex& v, const SpectrumTexture* 
 }
 
 SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, const Vertex* from,
-                                  double from_pdf, bool from_specular, SampledWavelengths& wl,
-                                  Sampler& sampler, RayCone cone) const {
+                                  double from_pdf, bool from_specular, LightSampling from_how,
+                                  bool diffused, SampledWavelengths& wl, Sampler& sampler,
+                                  RayCone cone) const {
     SampledSpectrum L(0.0f);
     // The last scattering vertex (the MIS partner of emitters the path hits): its position, the
     // pdf of the direction it sampled, and whether that was a delta lobe (then no MIS).
@@ -177,7 +178,8 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
     Vec3 prev_p = from ? from->p : Vec3();
     double prev_pdf = from_pdf;
     bool prev_specular = from_specular;
-    double eta_scale = 1.0;  // product of eta'^2 over refractions, undone for roulette
+    LightSampling prev_how = from_how;  // the light sampling at the previous vertex
+    double eta_scale = 1.0;             // product of eta'^2 over refractions, undone for roulette
     int pane_crossings = 0;
     // The absorbing medium the path travels in (set on refracting into a dielectric with
     // absorption_per_m, cleared on refracting out of it), or null.
@@ -213,7 +215,8 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
             if (!le.isZero()) {
                 const double w =
                     have_prev && !prev_specular
-                        ? powerHeuristic(prev_pdf, entry.light->pdf(prev_p, hit.point, hit.normal))
+                        ? powerHeuristic(prev_pdf,
+                                         entry.light->pdf(prev_p, hit.point, hit.normal, prev_how))
                         : 1.0;
                 L += beta * le * static_cast<float>(w);
             }
@@ -222,6 +225,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
 
         cone = cone.after(hit.t);  // where it meets this surface, and where the next ray starts
         const Vertex vertex = makeVertex(hit, m, wo, cone.width_m);
+        const LightSampling how = diffused ? settings_.behind_diffuse : LightSampling::SolidAngle;
         BsdfSample bs;
         double u_rr;
         if (m->passesShadowRays()) {
@@ -243,7 +247,8 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
                 wl.terminateSecondary();
                 keepHeroLane(beta);
             }
-            if (m->hasNonDeltaLobe()) L += beta * directLight(vertex, medium, wl, sampler, false);
+            if (m->hasNonDeltaLobe())
+                L += beta * directLight(vertex, medium, wl, sampler, false, how);
             const double uc = sampler.get1D();
             const Sample2D u = sampler.get2D();
             u_rr = sampler.get1D();
@@ -276,6 +281,8 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
         prev_p = hit.point;
         prev_pdf = bs.pdf;
         prev_specular = isSpecular(bs.flags);
+        prev_how = how;
+        if (bs.flags & kBsdfDiffuse) diffused = true;
         ++depth;
     }
 }
@@ -299,7 +306,8 @@ void PathTracer::setRayLogForThisThread(RayLog* log) { t_ray_log = log; }
 
 SampledSpectrum PathTracer::radiance(const Ray& ray, SampledWavelengths& wl, Sampler& sampler,
                                      const RayCone& cone) const {
-    return trace(ray, SampledSpectrum(1.0f), 0, nullptr, 0.0, false, wl, sampler, cone);
+    return trace(ray, SampledSpectrum(1.0f), 0, nullptr, 0.0, false, LightSampling::SolidAngle,
+                 false, wl, sampler, cone);
 }
 SampledSpectrum PathTracer::radiance(const Ray& ray, const SampledWavelengths& wl, Sampler& sampler,
                                      const RayCone& cone) const {
@@ -318,12 +326,16 @@ SampledSpectrum PathTracer::irradiance(const Vec3& p, const Vec3& n, SampledWave
     v.material = &sensor_white_;
     v.at.p = p;
     v.wo = Vec3(0, 0, 1);
-    SampledSpectrum lo = directLight(v, nullptr, wl, sampler, skip_delta_direct);
+    // The sensor's own point samples lights in solid angle; the vertices its cosine-distributed
+    // rays find are behind a diffuse bounce.
+    SampledSpectrum lo =
+        directLight(v, nullptr, wl, sampler, skip_delta_direct, LightSampling::SolidAngle);
     const Sample2D u = sampler.get2D();
     const BsdfSample bs = sensor_white_.sample(v.at, v.wo, wl, 0.0, u.u, u.v);
     if (bs.valid()) {
         const Ray ray = spawnRay(p, n, v.shading.toWorld(bs.wi), INFINITY);
-        lo += trace(ray, bs.weight(), 1, &v, bs.pdf, false, wl, sampler);
+        lo += trace(ray, bs.weight(), 1, &v, bs.pdf, false, LightSampling::SolidAngle, true, wl,
+                    sampler);
     }
     return lo * static_cast<float>(kPi);
 }

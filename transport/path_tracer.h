@@ -43,6 +43,11 @@ struct PathSettings {
     // How camera and sensor samples draw their numbers (sampler.h). The path tracer itself takes
     // whatever Sampler it is given.
     SamplerKind sampler = SamplerKind::Sobol;
+    // How lights are sampled at vertices behind a diffuse bounce (geometry/shape.h). Vertices
+    // reached from the camera or a sensor through delta or glossy lobes alone sample in solid
+    // angle; behind the first diffuse bounce the path's other dimensions dominate the noise and
+    // the cheaper area samples of small lights win. SolidAngle everywhere is for comparisons.
+    LightSampling behind_diffuse = LightSampling::Economical;
 };
 
 // One pane a shadow ray crossed, with the cosine of the crossing.
@@ -68,10 +73,10 @@ class PathTracer {
     // Computed as pi times the radiance reflected by a virtual white Lambertian (f = 1/pi) at p,
     // which is not part of the scene. With skip_delta_direct, the direct light of point, spot
     // and distant lights is left out (the sensor code adds it exactly, not by sampling).
-    SampledSpectrum irradiance(const Vec3& p, const Vec3& n, SampledWavelengths& wl, Sampler& sampler,
-                               bool skip_delta_direct) const;
-    SampledSpectrum irradiance(const Vec3& p, const Vec3& n, const SampledWavelengths& wl, Sampler& sampler,
-                               bool skip_delta_direct) const;
+    SampledSpectrum irradiance(const Vec3& p, const Vec3& n, SampledWavelengths& wl,
+                               Sampler& sampler, bool skip_delta_direct) const;
+    SampledSpectrum irradiance(const Vec3& p, const Vec3& n, const SampledWavelengths& wl,
+                               Sampler& sampler, bool skip_delta_direct) const;
 
     // Rays (closest-hit and shadow) traced so far by the calling thread, for rays-per-second.
     static uint64_t raysTracedOnThisThread();
@@ -93,7 +98,7 @@ class PathTracer {
   private:
     struct Vertex {
         Vec3 p;
-        Vec3 ng;        // geometric normal (offsets ray origins to the right side)
+        Vec3 ng;  // geometric normal (offsets ray origins to the right side)
         // dot(ng, wo) in world space: which side of the geometric surface the path is on. The
         // shading frame (interpolated normals) may disagree; directions whose side of ng does
         // not match the lobe the shading frame implies carry nothing (no light leaks).
@@ -108,19 +113,23 @@ class PathTracer {
     Vertex makeVertex(const SurfaceHit& hit, const Material* material, const Vec3& wo_world,
                       double cone_width_m = 0) const;
     // Direct light at a non-delta vertex, including MIS weights; `medium` (may be null) is the
-    // absorbing medium the vertex is in.
+    // absorbing medium the vertex is in; `how` the light sampling strategy at this vertex.
     SampledSpectrum directLight(const Vertex& v, const SpectrumTexture* medium,
-                                const SampledWavelengths& wl, Sampler& sampler, bool skip_delta) const;
+                                const SampledWavelengths& wl, Sampler& sampler, bool skip_delta,
+                                LightSampling how) const;
     // Shadow ray toward a light in direction wi (unit, from the unoffset point): false if
     // blocked; else *t (if non-null) is multiplied by the transmittance of the panes crossed, at
     // wi's angle, and they are appended to *panes (if non-null).
     bool unoccluded(Ray shadow, const Vec3& wi, const SampledWavelengths* wl, SampledSpectrum* t,
                     std::vector<PaneCrossing>* panes) const;
     // The loop shared by camera rays and continuations from a first vertex (`from`, or none for a
-    // camera ray); `cone` is the first ray's.
+    // camera ray, which has met no diffuse bounce yet); `from_how` is the light sampling `from`
+    // used (the MIS partner of a light the ray hits), `diffused` whether the ray leaves a
+    // diffuse lobe; `cone` is the first ray's.
     SampledSpectrum trace(Ray ray, SampledSpectrum beta, int depth, const Vertex* from,
-                          double from_pdf, bool from_specular, SampledWavelengths& wl,
-                          Sampler& sampler, RayCone cone = {}) const;
+                          double from_pdf, bool from_specular, LightSampling from_how,
+                          bool diffused, SampledWavelengths& wl, Sampler& sampler,
+                          RayCone cone = {}) const;
 
     const Scene& scene_;
     PathSettings settings_;

@@ -1,9 +1,9 @@
 // Solid-angle sampling of rectangles (Urena, Fajardo and King 2013): Omega against closed forms,
 // samples on the shape with pdf = pdfSolidAngle = 1 / Omega, the pdf integrating to 1 over the
 // rectangle's directions, chi-square uniformity in solid angle (SphericalRectangle's map in every
-// view, and the rectangle's own choice of strategy: uniform in solid angle or, when small seen
-// from ref, in area), the deterministic fallback to area sampling, and the variance it removes
-// under a close, large panel.
+// view, and the rectangle's own choice of strategy: uniform in solid angle or, for
+// LightSampling::Economical when small seen from ref, in area), the deterministic fallback to area
+// sampling, and the variance it removes under a close, large panel.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -80,10 +80,12 @@ std::unique_ptr<Shape> shapeOf(const View& w) { return makeRectangle(w.origin, w
 SphericalRectangle sphericalOf(const View& w) {
     return SphericalRectangle(w.ref, w.origin, w.u / w.lx, w.lx, w.v / w.ly, w.ly);
 }
-// The documented choice of Rectangle::sampleSolidAngle: area sampling when the half-diagonal is
-// below a quarter of ref's distance from the plane (or Omega below 1e-6 sr).
-bool areaSampled(const View& w) {
-    return 0.5 * std::hypot(w.lx, w.ly) < 0.25 * w.h || cellOmega(w, 0, 1, 0, 1) < 1e-6;
+// The documented choice of Rectangle::sampleSolidAngle: area sampling when Omega is below 1e-6 sr,
+// and for LightSampling::Economical also when the half-diagonal is below half ref's distance from
+// the plane.
+bool areaSampled(const View& w, LightSampling how) {
+    return (how == LightSampling::Economical && 0.5 * std::hypot(w.lx, w.ly) < 0.5 * w.h) ||
+           cellOmega(w, 0, 1, 0, 1) < 1e-6;
 }
 
 // Ray from ref along w against the parallelogram: the hit's parameters, or false.
@@ -127,7 +129,7 @@ TEST_CASE("rectangle solid angle: Omega equals the closed forms", "[analytic]") 
             const double omega = cellOmega(w, 0, 1, 0, 1);
             INFO(name);
             CHECK(sphericalOf(w).solidAngle_sr() == Approx(omega).epsilon(1e-8));
-            if (!areaSampled(w)) {  // and it is the rectangle's pdf
+            if (!areaSampled(w, LightSampling::SolidAngle)) {  // and it is the rectangle's pdf
                 auto rect = shapeOf(w);
                 CHECK(1 / rect->sampleSolidAngle(w.ref, 0.5, 0.5).pdf ==
                       Approx(omega).epsilon(1e-8));
@@ -293,39 +295,42 @@ TEST_CASE("rectangle solid angle: samples are uniform in solid angle (chi-square
 
 TEST_CASE("rectangle solid angle: the rectangle's samples follow its own strategy (chi-square)",
           "[statistical]") {
-    // Rectangle::sampleSolidAngle: uniform in solid angle, or uniform by area where the
-    // rectangle is small seen from ref; the views include both, and the two views on either
-    // side of the switch (R / h just below and just above 0.25).
+    // Rectangle::sampleSolidAngle: uniform in solid angle, or (Economical) uniform by area where
+    // the rectangle is small seen from ref; the views include both, and the two views on either
+    // side of the switch (R / h just below and just above 0.5), each with both strategies.
     auto all = views();
-    all.push_back({"1 x 1 m square, R / h = 0.244 (area)",
-                   View({-0.5, -0.5, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, -0.2, 2.9})});
-    all.push_back({"1 x 1 m square, R / h = 0.262 (solid angle)",
-                   View({-0.5, -0.5, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, -0.2, 2.7})});
+    all.push_back({"1 x 1 m square, R / h = 0.471",
+                   View({-0.5, -0.5, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, -0.2, 1.5})});
+    all.push_back({"1 x 1 m square, R / h = 0.544",
+                   View({-0.5, -0.5, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, -0.2, 1.3})});
     const int grid = 12, n = 240000;
     uint64_t seed = 400;
-    int by_area = 0;
-    for (const auto& [name, w] : all) {
-        auto rect = shapeOf(w);
-        const bool area = areaSampled(w);
-        by_area += area;
-        Rng rng(seed++);
-        const candela::test::ChiSquare chi =
-            chiSquareOnGrid(cellProbabilities(w, grid, area), grid, n, [&](double* s, double* t) {
-                const ShapeSample ss = rect->sampleSolidAngle(w.ref, rng.uniform(), rng.uniform());
-                const Vec3 q = ss.point - w.origin;
-                *s = dot(q, w.u) / (w.lx * w.lx);
-                *t = dot(q, w.v) / (w.ly * w.ly);
-            });
-        INFO(name << (area ? " (area)" : " (solid angle)") << ": chi2 " << chi.statistic << " dof "
-                  << chi.dof << " p " << chi.p_value);
-        if (std::getenv("CANDELA_TEST_VERBOSE")) {
-            std::printf("%s, %s: chi2 %.1f dof %d p %.3f\n", name, area ? "area" : "solid angle",
-                        chi.statistic, chi.dof, chi.p_value);
+    int by_area = 0, cases = 0;
+    for (const auto& [name, w] : all)
+        for (const LightSampling how : {LightSampling::SolidAngle, LightSampling::Economical}) {
+            auto rect = shapeOf(w);
+            const bool area = areaSampled(w, how);
+            by_area += area;
+            ++cases;
+            Rng rng(seed++);
+            const candela::test::ChiSquare chi = chiSquareOnGrid(
+                cellProbabilities(w, grid, area), grid, n, [&](double* s, double* t) {
+                    const ShapeSample ss =
+                        rect->sampleSolidAngle(w.ref, rng.uniform(), rng.uniform(), how);
+                    const Vec3 q = ss.point - w.origin;
+                    *s = dot(q, w.u) / (w.lx * w.lx);
+                    *t = dot(q, w.v) / (w.ly * w.ly);
+                });
+            INFO(name << (area ? " (area)" : " (solid angle)") << ": chi2 " << chi.statistic
+                      << " dof " << chi.dof << " p " << chi.p_value);
+            if (std::getenv("CANDELA_TEST_VERBOSE")) {
+                std::printf("%s, %s: chi2 %.1f dof %d p %.3f\n", name,
+                            area ? "area" : "solid angle", chi.statistic, chi.dof, chi.p_value);
+            }
+            CHECK(chi.p_value > 1e-3);
         }
-        CHECK(chi.p_value > 1e-3);
-    }
     CHECK(by_area >= 2);  // both strategies were exercised
-    CHECK(by_area <= static_cast<int>(all.size()) - 2);
+    CHECK(by_area <= cases - 2);
 }
 
 TEST_CASE("rectangle solid angle: the corner closed form agrees with quadrature", "[analytic]") {
@@ -352,21 +357,33 @@ TEST_CASE("rectangle solid angle: the strategy is chosen from ref and the shape 
         CHECK(s.pdf == 0.0);
         CHECK(rect->pdfSolidAngle({3, 0.5, 0}, {0.5, 0.5, 0}, {0, 0, 1}) == 0.0);
     }
-    SECTION("small seen from ref (half-diagonal < h / 4): area sampling, pdf d^2 / (cos A)") {
-        // The unit square's half-diagonal is 0.7071: h = 2.9 is below the switch, 2.7 above.
-        const Vec3 below(0.3, 0.6, 2.9), above(0.3, 0.6, 2.7);
-        const ShapeSample s = rect->sampleSolidAngle(below, 0.25, 0.75);
+    SECTION("Economical, small seen from ref (half-diagonal < h / 2): area, d^2 / (cos A)") {
+        // The unit square's half-diagonal is 0.7071: h = 1.5 is below the switch, 1.3 above.
+        const LightSampling economical = LightSampling::Economical;
+        const Vec3 below(0.3, 0.6, 1.5), above(0.3, 0.6, 1.3);
+        const ShapeSample s = rect->sampleSolidAngle(below, 0.25, 0.75, economical);
         const Vec3 d = s.point - below;
         const double area_pdf = lengthSquared(d) / (std::abs(d.z) / length(d));
         CHECK(s.pdf == Approx(area_pdf).epsilon(1e-12));
-        CHECK(rect->pdfSolidAngle(below, s.point, s.normal) == Approx(s.pdf).epsilon(1e-12));
+        CHECK(rect->pdfSolidAngle(below, s.point, s.normal, economical) ==
+              Approx(s.pdf).epsilon(1e-12));
         CHECK(s.point.x == Approx(0.25));  // the area map: origin + u1 edge_u + u2 edge_v
         // Omega of [0,1]^2 at height h from above the point (x, y): inclusion-exclusion.
-        const double omega = cornerOmega(0.7, 0.4, 2.7) + cornerOmega(0.3, 0.4, 2.7) +
-                             cornerOmega(0.7, 0.6, 2.7) + cornerOmega(0.3, 0.6, 2.7);
-        CHECK(1 / rect->sampleSolidAngle(above, 0.25, 0.75).pdf == Approx(omega).epsilon(1e-9));
-        CHECK(1 / rect->pdfSolidAngle(above, {0.5, 0.5, 0}, {0, 0, 1}) ==
-              Approx(omega).epsilon(1e-9));
+        auto omegaAt = [](double h) {
+            return cornerOmega(0.7, 0.4, h) + cornerOmega(0.3, 0.4, h) + cornerOmega(0.7, 0.6, h) +
+                   cornerOmega(0.3, 0.6, h);
+        };
+        CHECK(1 / rect->sampleSolidAngle(above, 0.25, 0.75, economical).pdf ==
+              Approx(omegaAt(1.3)).epsilon(1e-9));
+        CHECK(1 / rect->pdfSolidAngle(above, {0.5, 0.5, 0}, {0, 0, 1}, economical) ==
+              Approx(omegaAt(1.3)).epsilon(1e-9));
+        // SolidAngle (the default) keeps the solid angle however small: R / h = 0.07 here.
+        const Vec3 far(0.3, 0.6, 10);
+        CHECK(1 / rect->sampleSolidAngle(far, 0.25, 0.75).pdf == Approx(omegaAt(10)).epsilon(1e-9));
+        CHECK(1 / rect->pdfSolidAngle(far, {0.5, 0.5, 0}, {0, 0, 1}) ==
+              Approx(omegaAt(10)).epsilon(1e-9));
+        CHECK(1 / rect->sampleSolidAngle(below, 0.25, 0.75).pdf ==
+              Approx(omegaAt(1.5)).epsilon(1e-9));
     }
     SECTION("Omega below 1e-6 sr though not small by R / h (grazing, 1 km away): area sampling") {
         const Vec3 ref(1000, 0.5, 1e-3);  // h = 1 mm: R / h = 707, Omega ~ 1e-15 sr

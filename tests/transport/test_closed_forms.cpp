@@ -194,3 +194,74 @@ TEST_CASE("determinism: same seed, same image with 1 and 2 threads", "[statistic
             for (int i = 0; i < Film::kTotals + one.binning().count(); ++i)
                 REQUIRE(one.value(x, y, i) == two.value(x, y, i));
 }
+
+TEST_CASE("light seen after a diffuse bounce: both light samplings give the floor's closed form",
+          "[statistical]") {
+    // A 2 x 2 m Lambertian panel (L = 1 W/m2/sr/nm, facing down, absorbing) 3 m above a 20 x 20 m
+    // floor of albedo rho; an irradiance sensor 1.2 m up faces the floor, so everything it gets
+    // has been reflected once. The floor's vertices are behind a diffuse bounce: with
+    // LightSampling::Economical they sample the panel by area where R / h < 0.5 (h = 3 m, the
+    // half-diagonal 1.41 m: all of the floor), with SolidAngle
+    // uniformly in its solid angle, and BSDF rays from them that hit the panel take MIS weights
+    // against that same strategy (a mismatch would bias one of the two). Expected value, by
+    // quadrature and not by the code under test:
+    //   E_floor(x) = L pi F(x), F of a parallel rectangle by the corner formula (Howell's
+    //   catalogue, C-11), G(a, b) = (1 / 2 pi) [a' atan(b / s_a) + b' atan(a / s_b)],
+    //   a' = a / s_a, s_a = sqrt(a^2 + h^2), summed with signs over the panel's corners;
+    //   E_sensor = int rho / pi E_floor(x) cos_s cos_x / d^2 dA = int rho / pi E_floor hs^2 / d^4.
+    const double L_nm = 1.0, rho = 0.5, h = 3.0, hs = 1.2, half = 10.0, a = 1.0;
+    const Vec3 sensor(0.4, hs, 0.3);
+    auto cornerG = [&](double a, double b) {
+        const double sa = std::hypot(a, h), sb = std::hypot(b, h);
+        return (a / sa * std::atan(b / sa) + b / sb * std::atan(a / sb)) / (2 * kPi);
+    };
+    auto floorIrradiance = [&](double x, double z) {
+        const double f = cornerG(a - x, a - z) - cornerG(-a - x, a - z) - cornerG(a - x, -a - z) +
+                         cornerG(-a - x, -a - z);
+        return L_nm * kPi * f;
+    };
+    const int cells = 800;  // 2.5 cm: the midpoint rule's error is ~1e-5 on a kernel 1.2 m wide
+    const double step = 2 * half / cells;
+    double expected_nm = 0;
+    for (int i = 0; i < cells; ++i)
+        for (int k = 0; k < cells; ++k) {
+            const double x = -half + (i + 0.5) * step, z = -half + (k + 0.5) * step;
+            const double d2 =
+                (x - sensor.x) * (x - sensor.x) + hs * hs + (z - sensor.z) * (z - sensor.z);
+            expected_nm += rho / kPi * floorIrradiance(x, z) * hs * hs / (d2 * d2) * step * step;
+        }
+    const double expected = expected_nm * 470.0;  // W/m2 over 360-830 nm (flat spectrum)
+    // The corner formula itself: under the panel's centre, F = (2 / pi)(A / sqrt(1 + A^2)
+    // atan(A / sqrt(1 + A^2))) with A = a / h (the square's on-axis factor).
+    const double A = a / h, sA = std::sqrt(1 + A * A);
+    CHECK(floorIrradiance(0, 0) == Approx(L_nm * kPi * 2 / kPi * 2 * A / sA * std::atan(A / sA)));
+
+    Scene scene(visible());
+    scene.addShape(makeRectangle({-half, 0, -half}, {0, 0, 2 * half}, {2 * half, 0, 0}),
+                   diffuse(scene, rho));
+    scene.addShape(makeRectangle({-a, h, -a}, {2 * a, 0, 0}, {0, 0, 2 * a}), nullptr,
+                   Emission{Spectrum::constant(L_nm), false});
+    scene.commit();
+    SensorSpec s;
+    s.name = "below";
+    s.normal = {0, -1, 0};
+    s.points = {sensor};
+    double estimates[2];
+    int j = 0;
+    for (const LightSampling how : {LightSampling::Economical, LightSampling::SolidAngle}) {
+        SensorSettings settings;
+        settings.spp = 65536;  // a standard error of 0.02%: an MIS mismatch biases by 0.2%
+        settings.seed = 3;
+        settings.path.max_depth = 16;
+        settings.path.behind_diffuse = how;
+        const SensorResult r = evaluateSensors(scene, {s}, settings).at(0);
+        INFO((how == LightSampling::Economical ? "economical" : "solid angle")
+             << ": E = " << r.radiometric[0] << " +- " << r.radiometric_stderr[0] << " expected "
+             << expected);
+        CHECK(std::abs(r.radiometric[0] - expected) <
+              4 * r.radiometric_stderr[0] + 1e-4 * expected);
+        CHECK(r.radiometric_stderr[0] < 0.01 * expected);
+        estimates[j++] = r.radiometric[0];
+    }
+    CHECK(estimates[0] != estimates[1]);  // the two strategies drew different samples
+}
