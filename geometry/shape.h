@@ -32,7 +32,7 @@ namespace candela {
 //   Omega, a flat integrand that Owen-scrambled Sobol' points integrate far faster than
 //   1/sqrt(n): where the light reaches the image directly it is worth its extra cost many times.
 // - Economical: area sampling where the shape is small seen from the point (a rectangle whose
-//   half-diagonal is below its distance from the plane), solid angle elsewhere. For vertices
+//   half-diagonal is below half its distance from the plane), solid angle elsewhere. For vertices
 //   behind a diffuse bounce, where the path's other dimensions decide the noise and the cheaper
 //   sample wins (transport/path_tracer.cpp; measured in geometry/rectangle.cpp).
 enum class LightSampling { SolidAngle, Economical };

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/shape.h"
+#include "path_estimates.h"
 #include "spectral/constants.h"
 #include "spectral/observer.h"
 #include "transport/path_tracer.h"
@@ -205,10 +206,17 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
     // uniformly in its solid angle, and BSDF rays from them that hit the panel take MIS weights
     // against that same strategy (a mismatch would bias one of the two). Expected value, by
     // quadrature and not by the code under test:
-    //   E_floor(x) = L pi F(x), F of a parallel rectangle by the corner formula (Howell's
-    //   catalogue, C-11), G(a, b) = (1 / 2 pi) [a' atan(b / s_a) + b' atan(a / s_b)],
-    //   a' = a / s_a, s_a = sqrt(a^2 + h^2), summed with signs over the panel's corners;
+    //   E_floor(x) = L pi F(x), F from a differential area to a parallel rectangle with a corner
+    //   above it (Howell's catalogue of configuration factors),
+    //   G(a, b) = (1 / 2 pi) [a' atan(b / s_a) + b' atan(a / s_b)], a' = a / s_a,
+    //   s_a = sqrt(a^2 + h^2), summed with signs over the panel's corners (itself checked against
+    //   a quadrature of h^2 / r^4 over the panel below);
     //   E_sensor = int rho / pi E_floor(x) cos_s cos_x / d^2 dA = int rho / pi E_floor hs^2 / d^4.
+    // Two more estimates see the panel from vertices that are not behind a diffuse bounce, where
+    // both settings sample it in solid angle (R / h = 0.47 there too): an irradiance sensor on the
+    // floor facing up (E = E_floor) and a camera-like ray onto the floor (L = rho E_floor / pi).
+    // If a light hit after the first bounce took its MIS pdf from the wrong vertex's strategy,
+    // these would be biased.
     const double L_nm = 1.0, rho = 0.5, h = 3.0, hs = 1.2, half = 10.0, a = 1.0;
     const Vec3 sensor(0.4, hs, 0.3);
     auto cornerG = [&](double a, double b) {
@@ -231,10 +239,21 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
             expected_nm += rho / kPi * floorIrradiance(x, z) * hs * hs / (d2 * d2) * step * step;
         }
     const double expected = expected_nm * 470.0;  // W/m2 over 360-830 nm (flat spectrum)
-    // The corner formula itself: under the panel's centre, F = (2 / pi)(A / sqrt(1 + A^2)
-    // atan(A / sqrt(1 + A^2))) with A = a / h (the square's on-axis factor).
-    const double A = a / h, sA = std::sqrt(1 + A * A);
-    CHECK(floorIrradiance(0, 0) == Approx(L_nm * kPi * 2 / kPi * 2 * A / sA * std::atan(A / sA)));
+    // The corner formula against E = L int h^2 / r^4 dA over the panel (midpoint rule, 400^2
+    // cells), at a point off the panel's axis.
+    {
+        const double px = 0.37, pz = -0.81;
+        const int n = 400;
+        double e = 0;
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < n; ++k) {
+                const double dx = -a + (i + 0.5) * 2 * a / n - px,
+                             dz = -a + (k + 0.5) * 2 * a / n - pz;
+                const double r2 = dx * dx + dz * dz + h * h;
+                e += L_nm * h * h / (r2 * r2) * (2 * a / n) * (2 * a / n);
+            }
+        CHECK(floorIrradiance(px, pz) == Approx(e).epsilon(1e-5));
+    }
 
     Scene scene(visible());
     scene.addShape(makeRectangle({-half, 0, -half}, {0, 0, 2 * half}, {2 * half, 0, 0}),
@@ -246,6 +265,16 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
     s.name = "below";
     s.normal = {0, -1, 0};
     s.points = {sensor};
+    SensorSpec up;
+    up.name = "on the floor";
+    up.normal = {0, 1, 0};
+    const Vec3 on_floor(0.3, 0, 0.2);
+    up.points = {on_floor};
+    const double expected_up = floorIrradiance(on_floor.x, on_floor.z) * 470.0;
+    Ray onto_floor;
+    onto_floor.origin = {on_floor.x, 2.0, on_floor.z};
+    onto_floor.direction = {0, -1, 0};
+    const double expected_L_nm = rho / kPi * floorIrradiance(on_floor.x, on_floor.z);
     double estimates[2];
     int j = 0;
     for (const LightSampling how : {LightSampling::Economical, LightSampling::SolidAngle}) {
@@ -254,7 +283,8 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
         settings.seed = 3;
         settings.path.max_depth = 16;
         settings.path.behind_diffuse = how;
-        const SensorResult r = evaluateSensors(scene, {s}, settings).at(0);
+        const std::vector<SensorResult> results = evaluateSensors(scene, {s, up}, settings);
+        const SensorResult& r = results.at(0);
         INFO((how == LightSampling::Economical ? "economical" : "solid angle")
              << ": E = " << r.radiometric[0] << " +- " << r.radiometric_stderr[0] << " expected "
              << expected);
@@ -262,6 +292,16 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
               4 * r.radiometric_stderr[0] + 1e-4 * expected);
         CHECK(r.radiometric_stderr[0] < 0.01 * expected);
         estimates[j++] = r.radiometric[0];
+        const SensorResult& r_up = results.at(1);
+        INFO("on the floor: E = " << r_up.radiometric[0] << " +- " << r_up.radiometric_stderr[0]
+                                  << " expected " << expected_up);
+        CHECK(std::abs(r_up.radiometric[0] - expected_up) <
+              4 * r_up.radiometric_stderr[0] + 1e-5 * expected_up);
+        const test::Estimate L =
+            test::radianceAt550(scene, onto_floor, 1 << 20, 5, 0, settings.path);
+        INFO("onto the floor: L = " << L.mean << " +- " << L.stderr_ << " expected "
+                                    << expected_L_nm);
+        CHECK(std::abs(L.mean - expected_L_nm) < 4 * L.stderr_ + 1e-5 * expected_L_nm);
     }
     CHECK(estimates[0] != estimates[1]);  // the two strategies drew different samples
 }
