@@ -145,7 +145,9 @@ int main(int argc, char** argv) {
     std::printf("radiance lookup (4 wavelengths):      %.0f ns\n", seconds(t) / n * 1e9);
     t = Clock::now();
     for (int i = 0; i < n; ++i)
-        sink += light.sample({0, 0, 0}, {0, 1, 0}, wl, uniform(), uniform()).pdf;
+        sink +=
+            light.sample({0, 0, 0}, {0, 1, 0}, wl, uniform(), uniform(), LightSampling::SolidAngle)
+                .pdf;
     std::printf("light sample (pixel, direction, pdf): %.0f ns\n", seconds(t) / n * 1e9);
     std::printf("(checksum %g)\n", sink);
     fs::remove_all(dir);

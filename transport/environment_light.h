@@ -77,7 +77,7 @@ class EnvironmentLight final : public Light {
                      double max_nm);
 
     LightSample sample(const Vec3& p, const Vec3& n, const SampledWavelengths& wl, double u1,
-                       double u2, LightSampling how = LightSampling::SolidAngle) const override;
+                       double u2, LightSampling how) const override;
     bool isDelta() const override { return false; }
     // Radiance arriving from direction wi (unit, pointing away from the receiver, toward the
     // sky), W/m2/sr/nm.

@@ -35,8 +35,7 @@ class Light {
     // `how`: the strategy for lights that are shapes (geometry/shape.h); pdf() of an area light
     // must be asked with the same one.
     virtual LightSample sample(const Vec3& p, const Vec3& n, const SampledWavelengths& wl,
-                               double u1, double u2,
-                               LightSampling how = LightSampling::SolidAngle) const = 0;
+                               double u1, double u2, LightSampling how) const = 0;
     virtual bool isDelta() const = 0;
     // For delta lights: the spectral amount S (W/sr/nm or W/m2/nm) and, for a receiver at p, the
     // factor g with E_perp(lambda) = g S(lambda) on a plane facing the light, direction wi and
@@ -54,7 +53,7 @@ class PointLight final : public Light {
     PointLight(const Vec3& position, const Spectrum& intensity_W_sr_nm,
                std::unique_ptr<IntensityDistribution> distribution, double min_nm, double max_nm);
     LightSample sample(const Vec3& p, const Vec3& n, const SampledWavelengths& wl, double u1,
-                       double u2, LightSampling how = LightSampling::SolidAngle) const override;
+                       double u2, LightSampling how) const override;
     bool isDelta() const override { return true; }
     const Spectrum* deltaSpectrum() const override { return &intensity_W_sr_nm_spectrum_; }
     double deltaFactor(const Vec3& p, Vec3* wi, double* distance) const override;
@@ -73,7 +72,7 @@ class DistantLight final : public Light {
     DistantLight(const Vec3& direction, const Spectrum& irradiance_W_m2_nm, double min_nm,
                  double max_nm);
     LightSample sample(const Vec3& p, const Vec3& n, const SampledWavelengths& wl, double u1,
-                       double u2, LightSampling how = LightSampling::SolidAngle) const override;
+                       double u2, LightSampling how) const override;
     bool isDelta() const override { return true; }
     const Spectrum* deltaSpectrum() const override { return &irradiance_W_m2_nm_spectrum_; }
     double deltaFactor(const Vec3& p, Vec3* wi, double* distance) const override;
@@ -90,7 +89,7 @@ class DomeLight final : public Light {
     // A uniform dome is found by BSDF sampling alone (cosine-weighted, which is its ideal
     // importance sampling for a diffuse receiver): sample() gives nothing and pdf() is 0.
     LightSample sample(const Vec3& p, const Vec3& n, const SampledWavelengths& wl, double u1,
-                       double u2, LightSampling how = LightSampling::SolidAngle) const override;
+                       double u2, LightSampling how) const override;
     bool isDelta() const override { return false; }
     SampledSpectrum radiance(const SampledWavelengths& wl) const {
         return radiance_W_m2_sr_nm_.sample(wl);
@@ -106,14 +105,13 @@ class AreaLight final : public Light {
     AreaLight(const Shape& shape, const Spectrum& radiance_W_m2_sr_nm, bool two_sided,
               double min_nm, double max_nm);
     LightSample sample(const Vec3& p, const Vec3& n, const SampledWavelengths& wl, double u1,
-                       double u2, LightSampling how = LightSampling::SolidAngle) const override;
+                       double u2, LightSampling how) const override;
     bool isDelta() const override { return false; }
     // Radiance leaving the surface point with geometric normal n_light toward direction w_out.
     SampledSpectrum emitted(const Vec3& n_light, const Vec3& w_out,
                             const SampledWavelengths& wl) const;
     // pdf per sr that sample(ref, ., ., ., ., how) would choose the point (p_light, n_light).
-    double pdf(const Vec3& ref, const Vec3& p_light, const Vec3& n_light,
-               LightSampling how = LightSampling::SolidAngle) const;
+    double pdf(const Vec3& ref, const Vec3& p_light, const Vec3& n_light, LightSampling how) const;
     const Shape& shape() const { return shape_; }
 
   private:

@@ -153,14 +153,17 @@ TEST_CASE("flat one-sided emitters sample nothing behind or in their plane", "[a
         const AreaLight one(*shape, Spectrum::constant(2.0), false, 360, 830);
         const AreaLight two(*shape, Spectrum::constant(2.0), true, 360, 830);
         for (double u : {0.1, 0.5, 0.9}) {
-            const LightSample front = one.sample({0.1, 0.2, 1.5}, {0, 0, -1}, wl, u, 0.3);
+            const LightSample front =
+                one.sample({0.1, 0.2, 1.5}, {0, 0, -1}, wl, u, 0.3, LightSampling::SolidAngle);
             CHECK(front.pdf > 0);
             CHECK(front.radiance[0] == Approx(2.0));
             for (const Vec3 p : {Vec3(0.1, 0.2, -1.5), Vec3(3, 0.2, 0)}) {
-                const LightSample back = one.sample(p, {0, 0, 1}, wl, u, 0.3);
+                const LightSample back =
+                    one.sample(p, {0, 0, 1}, wl, u, 0.3, LightSampling::SolidAngle);
                 CHECK((back.pdf == 0 || back.radiance.isZero()));
             }
-            const LightSample back2 = two.sample({0.1, 0.2, -1.5}, {0, 0, 1}, wl, u, 0.3);
+            const LightSample back2 =
+                two.sample({0.1, 0.2, -1.5}, {0, 0, 1}, wl, u, 0.3, LightSampling::SolidAngle);
             CHECK(back2.pdf > 0);
             CHECK(back2.radiance[0] == Approx(2.0));
         }
@@ -171,10 +174,10 @@ TEST_CASE("flux closure: E integrated over an enclosing sphere is pi L A per emi
           "[statistical]") {
     // A Lambertian emitter of radiance L and area A emits Phi = pi L A per side (int cos dw = pi),
     // so a two-sided one emits twice that. (The scene loader's inverse, flux -> radiance, is
-    // tested through loadScene in tests/scene_io/test_emitter_flux.cpp.) The flux through a sphere of
-    // radius Rs around it is 4 pi Rs^2 <E>, E measured facing inward; <E> is estimated with sensor
-    // points uniform on the sphere (one sample each), an unbiased estimate of the surface integral
-    // whose standard error the points give.
+    // tested through loadScene in tests/scene_io/test_emitter_flux.cpp.) The flux through a sphere
+    // of radius Rs around it is 4 pi Rs^2 <E>, E measured facing inward; <E> is estimated with
+    // sensor points uniform on the sphere (one sample each), an unbiased estimate of the surface
+    // integral whose standard error the points give.
     const double L_nm = 0.8;  // W/m2/sr/nm, flat over 360-830 nm: L = 470 L_nm W/m2/sr
     const double a = 0.5, b = 0.4, area = a * b, Rs = 1.5;
     for (bool two_sided : {false, true}) {

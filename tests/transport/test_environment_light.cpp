@@ -243,8 +243,7 @@ TEST_CASE("environment sampling: pdf per sr is the pixel's luminance over the ma
                 INFO("pixel " << x << ", " << y);
                 // BT.709 rounds the weights to 4 digits; Candela takes them from its Rec.709
                 // matrix (0.212639, 0.715169, 0.072192): they agree to 2e-4 relative.
-                CHECK(light->pdf(frame.toWorld(w_map)) ==
-                      Approx(Y(x, y) / total).epsilon(5e-4));
+                CHECK(light->pdf(frame.toWorld(w_map)) == Approx(Y(x, y) / total).epsilon(5e-4));
             }
     }
 }
@@ -275,7 +274,8 @@ TEST_CASE("environment sampling: chi-square against its pdf", "[statistical]") {
         const SampledWavelengths wl = SampledWavelengths::fixed(kLambda_nm);
         std::uniform_real_distribution<double> u01(0.0, 1.0);
         for (int k = 0; k < n; ++k) {
-            const LightSample s = light->sample({0, 0, 0}, {0, 0, 1}, wl, u01(gen), u01(gen));
+            const LightSample s = light->sample({0, 0, 0}, {0, 0, 1}, wl, u01(gen), u01(gen),
+                                                LightSampling::SolidAngle);
             REQUIRE(s.pdf > 0);
             REQUIRE(std::abs(length(s.wi) - 1) < 1e-9);
             REQUIRE(s.pdf == light->pdf(s.wi));

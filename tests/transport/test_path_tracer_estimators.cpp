@@ -38,7 +38,8 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
     // For every emitter shape: sample a point by light sampling from a reference point, trace the
     // ray toward it, and evaluate AreaLight::pdf at the hit exactly as the path tracer does
     // (previous vertex, Embree hit point, Embree geometric normal). Spheres seen from outside use
-    // cone sampling, so every sample is on the near side; the far side has density 0.
+    // cone sampling, so every sample is on the near side; the far side has density 0. Both light
+    // samplings (the rectangle, R / h = 0.47 from ref, is sampled by area with Economical).
     Scene scene(visible());
     const Emission e{Spectrum::constant(1.0), true};
     TriangleMesh tet;
@@ -53,31 +54,34 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
     scene.commit();
     const Vec3 ref(0.1, -0.5, 0.2), n(0, 1, 0);
     Rng rng(3, 3, 3);
-    for (unsigned id : ids) {
-        const Scene::ShapeEntry& entry = scene.shape(id);
-        REQUIRE(entry.light);
-        int checked = 0;
-        for (int k = 0; k < 400; ++k) {
-            const LightSample s = entry.light->sample(ref, n, SampledWavelengths::fixed(550),
-                                                      rng.uniform(), rng.uniform());
-            if (!(s.pdf > 0)) continue;
-            Ray ray;
-            ray.origin = ref;
-            ray.direction = s.wi;
-            SurfaceHit hit;
-            REQUIRE(scene.embree().intersect(ray, &hit));
-            if (hit.shape_id != id) continue;  // another emitter in the way
-            // The mesh can be hit first on a near face while the sample lies on a far face.
-            if (std::abs(hit.t - s.distance) > 1e-6 * s.distance) {
-                CHECK(id == ids[3]);
-                continue;
+    for (unsigned id : ids)
+        for (const LightSampling how : {LightSampling::SolidAngle, LightSampling::Economical}) {
+            const Scene::ShapeEntry& entry = scene.shape(id);
+            REQUIRE(entry.light);
+            int checked = 0;
+            for (int k = 0; k < 400; ++k) {
+                const LightSample s = entry.light->sample(ref, n, SampledWavelengths::fixed(550),
+                                                          rng.uniform(), rng.uniform(), how);
+                if (!(s.pdf > 0)) continue;
+                Ray ray;
+                ray.origin = ref;
+                ray.direction = s.wi;
+                SurfaceHit hit;
+                REQUIRE(scene.embree().intersect(ray, &hit));
+                if (hit.shape_id != id) continue;  // another emitter in the way
+                // The mesh can be hit first on a near face while the sample lies on a far face.
+                if (std::abs(hit.t - s.distance) > 1e-6 * s.distance) {
+                    CHECK(id == ids[3]);
+                    continue;
+                }
+                INFO("shape " << id << " sample " << k << " economical "
+                              << (how == LightSampling::Economical));
+                CHECK(entry.light->pdf(ref, hit.point, hit.normal, how) ==
+                      Approx(s.pdf).epsilon(1e-6));
+                ++checked;
             }
-            INFO("shape " << id << " sample " << k);
-            CHECK(entry.light->pdf(ref, hit.point, hit.normal) == Approx(s.pdf).epsilon(1e-6));
-            ++checked;
+            CHECK(checked > 100);
         }
-        CHECK(checked > 100);
-    }
     SECTION("sphere: the far side of an outside sphere has density 0, an inside sphere uses area") {
         auto sphere = makeSphere({0, 2, 0}, 0.5, false);
         CHECK(sphere->pdfSolidAngle(ref, {0, 2.5, 0}, {0, 1, 0}) == 0.0);
