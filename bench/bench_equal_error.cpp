@@ -32,8 +32,8 @@
 //
 // The references are cached next to the binary
 // (bench_equal_error_cornell_reference_<spp>_seed2.lum, rendered with another seed than the images,
-// and bench_equal_error_pbrt_cornell_reference_<spp>.lum) and reused; pbrt's scratch files (the
-// sampler wrapper scenes, EXRs and logs) go beside them.
+// and bench_equal_error_pbrt_<pbrt scene stem>_reference_<spp>.lum) and reused; pbrt's scratch
+// files (the sampler wrapper scenes, EXRs and logs) go beside them.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -190,15 +190,18 @@ PbrtImage renderPbrt(const std::string& pbrt, const std::string& scene,
     return im;
 }
 
-// A cached luminance reference: read `path` if it holds kSide^2 floats, else make and store it.
+// A cached luminance reference: read `path` if it holds exactly kSide^2 floats, else make and
+// store it.
 template <class Make>
 std::vector<float> cachedReference(const std::string& path, Make make) {
     std::vector<float> ref(kSide * kSide);
-    if (std::ifstream in(path, std::ios::binary);
-        in && in.read(reinterpret_cast<char*>(ref.data()), ref.size() * sizeof(float))) {
-        std::printf("reference: %s (cached)\n", path.c_str());
-        return ref;
-    }
+    std::error_code ec;
+    if (std::filesystem::file_size(path, ec) == ref.size() * sizeof(float) && !ec)
+        if (std::ifstream in(path, std::ios::binary);
+            in && in.read(reinterpret_cast<char*>(ref.data()), ref.size() * sizeof(float))) {
+            std::printf("reference: %s (cached)\n", path.c_str());
+            return ref;
+        }
     ref = make();
     std::ofstream(path, std::ios::binary)
         .write(reinterpret_cast<const char*>(ref.data()), ref.size() * sizeof(float));
@@ -262,7 +265,10 @@ int main(int argc, char** argv) {
     std::vector<bool> pbrt_away;
     if (!pbrt.empty()) {
         pbrt_ref = cachedReference(
-            stem + "_pbrt_cornell_reference_" + std::to_string(reference_spp) + ".lum", [&] {
+            // Named after the pbrt scene, so that another --pbrt-scene never reuses this one's.
+            stem + "_pbrt_" + std::filesystem::path(pbrt_scene).stem().string() + "_reference_" +
+                std::to_string(reference_spp) + ".lum",
+            [&] {
                 std::printf("rendering pbrt-v4's %d-spp reference (zsobol) ...\n", reference_spp);
                 std::fflush(stdout);
                 const PbrtImage r = renderPbrt(pbrt, pbrt_scene, "zsobol", reference_spp, threads,

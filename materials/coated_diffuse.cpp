@@ -76,11 +76,12 @@ double CoatedDiffuseMaterial::inverseRefractedCos(double mu, double eta) {
 }
 
 double CoatedDiffuseMaterial::coatingTransmittance(double mu, double lambda_nm) const {
-    return transmittance(coatingAt(lambda_nm), mu);
+    const Coating c = coatingAt(lambda_nm);
+    return transmittance(c.tau, c.eta, mu);
 }
-double CoatedDiffuseMaterial::transmittance(const Coating& c, double mu) {
-    if (c.tau == 0) return 1.0;
-    return std::exp(-c.tau * inverseRefractedCos(mu, c.eta));
+double CoatedDiffuseMaterial::transmittance(double tau, double eta, double mu) {
+    if (tau == 0) return 1.0;
+    return std::exp(-tau * inverseRefractedCos(mu, eta));
 }
 
 CoatedDiffuseMaterial::Table CoatedDiffuseMaterial::tabulate(double lambda_nm) const {
@@ -112,7 +113,7 @@ CoatedDiffuseMaterial::Table CoatedDiffuseMaterial::tabulate(double lambda_nm) c
         const double f = coatingReflectance(mu, eta, lambda_nm);
         const double e =
             distribution_.effectivelySmooth() ? f : t.e[j] + (x - j) * (t.e[j + 1] - t.e[j]);
-        const double tr = tau > 0 ? std::exp(-tau * inverseRefractedCos(mu, eta)) : 1.0;
+        const double tr = transmittance(tau, eta, mu);
         k += 2.0 * (1.0 - e) * tr * mu / m;
         escape += 2.0 * (1.0 - f) * tr * mu / m;
         escape_twice += 2.0 * (1.0 - f) * tr * tr * mu / m;

@@ -103,7 +103,8 @@ class CoatedDiffuseMaterial final : public Material {
     double coatingReflectance(double cos, double eta, double lambda_nm) const;
     // 1 / mu_t, the refracted cosine of outside cosine mu; infinite beyond the critical angle.
     static double inverseRefractedCos(double mu, double eta);
-    static double transmittance(const Coating& c, double mu);
+    // T(mu) = exp(-tau / mu_t) for optical depth tau (dimensionless) and index eta.
+    static double transmittance(double tau, double eta, double mu);
     Table tabulate(double lambda_nm) const;
     Coating coatingAt(double lambda_nm) const;
     Lanes lanesAt(const SampledWavelengths& wl) const;

@@ -111,7 +111,9 @@ std::string oiioReadImage(const std::string& path, const std::vector<unsigned ch
             *out = readImage(path, &reader);
         }
         return "";
-    } catch (const std::exception& e) {
+    } catch (const ReadError& e) {
+        // The file's own fault, a message naming it. Anything else (out of memory, say) is not
+        // bad input: it propagates as itself, as it did before the reader moved into the module.
         return e.what();
     }
 }

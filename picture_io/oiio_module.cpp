@@ -35,15 +35,20 @@ const OiioModuleApi* load(std::string* error) {
         return nullptr;
     }
     // Kept for the process: image readers may run until exit.
+    dlerror();  // clear, so the one below is dlsym's
     const auto entry = reinterpret_cast<OiioModuleEntry>(dlsym(handle, kOiioEntrySymbol));
     if (!entry) {
-        *error = "the OpenImageIO module " + path + " has no entry " + kOiioEntrySymbol;
+        const char* e = dlerror();
+        *error = "the OpenImageIO module " + path + " has no entry " + kOiioEntrySymbol + ": " +
+                 (e ? e : "null symbol");
+        dlclose(handle);
         return nullptr;
     }
     const OiioModuleApi* api = entry();
     if (!api || api->abi_version != OiioModuleApi::kAbiVersion || !api->read_image ||
         !api->box_halve) {
         *error = "the OpenImageIO module " + path + " is of another version (rebuild it)";
+        dlclose(handle);
         return nullptr;
     }
     return api;

@@ -36,9 +36,14 @@ bool writePngFile(std::FILE* file, const Rgb8Image& image, bool srgb_chunk,
         return false;
     }
     png_infop info = png_create_info_struct(png);
-    if (!info || setjmp(png_jmpbuf(png))) {
-        if (!info) std::snprintf(error->text, sizeof error->text, "out of memory");
-        png_destroy_write_struct(&png, info ? &info : nullptr);
+    if (!info) {
+        std::snprintf(error->text, sizeof error->text, "out of memory");
+        png_destroy_write_struct(&png, nullptr);
+        return false;
+    }
+    // setjmp alone in the condition (C11 7.13.1.1 allows no other use of its value).
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
         return false;
     }
     png_init_io(png, file);
@@ -76,9 +81,13 @@ void writePng(const std::string& path, const Rgb8Image& image, bool srgb_chunk) 
     PngErrorMessage error;
     const bool written = writePngFile(file, image, srgb_chunk, &error);
     const bool flushed = std::fflush(file) == 0 && !std::ferror(file);
+    const int flush_errno = errno;
     const bool closed = std::fclose(file) == 0;
+    const int close_errno = errno;
     if (!written) throw IoError(path + ": cannot write PNG file: " + error.text);
-    if (!flushed || !closed) throw IoError(path + ": cannot write PNG file: write failed");
+    if (!flushed || !closed)
+        throw IoError(path + ": cannot write PNG file: " +
+                      std::string(std::strerror(!flushed ? flush_errno : close_errno)));
     out.commit();
 }
 

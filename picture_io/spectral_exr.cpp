@@ -102,9 +102,13 @@ std::string kindName(SpectralKind k) {
 }
 
 Imf::Chromaticities rec709Chromaticities() {
-    // ITU-R BT.709 primaries, D65 white: OpenEXR's default chromaticities.
-    return Imf::Chromaticities(Imath::V2f(0.64f, 0.33f), Imath::V2f(0.30f, 0.60f),
-                               Imath::V2f(0.15f, 0.06f), Imath::V2f(0.3127f, 0.3290f));
+    // ITU-R BT.709 primaries, D65 white (OpenEXR's default chromaticities), from the colour space
+    // every Rec.709 test uses.
+    const RgbColorSpace& r = rec709();
+    auto v2 = [](const Chromaticity& c) {
+        return Imath::V2f(static_cast<float>(c.x), static_cast<float>(c.y));
+    };
+    return Imf::Chromaticities(v2(r.red), v2(r.green), v2(r.blue), v2(r.white));
 }
 
 bool isRec709(const Imf::Chromaticities& c) {

@@ -127,8 +127,7 @@ TEST_CASE("render bad mesh input: exit 2, file, key and line, nothing written", 
     }
 }
 
-TEST_CASE("OpenImageIO is loaded only for image files: scenes without them never need it",
-          "[io]") {
+TEST_CASE("OpenImageIO is loaded only for image files: scenes without them never need it", "[io]") {
     // picture_io/oiio_module.h: the module is dlopen'ed on the first image read. Pointed at a
     // file that does not exist, a scene without images still renders (PNG through libpng), and
     // one with a texture fails with one message naming the module, writing nothing.
@@ -152,7 +151,7 @@ TEST_CASE("OpenImageIO is loaded only for image files: scenes without them never
         const std::set<std::string> before = listing(dir.work);
         const Run r = cli("render scene.json --quiet", dir);
         INFO("stderr: " << r.err);
-        CHECK(r.exit_code != 0);
+        CHECK(r.exit_code == 1);  // not the scene's fault: an I/O error, not bad input (2)
         CHECK(lineCount(r.err) == 1);
         CHECK_THAT(r.err, Contains(missing) && Contains("OpenImageIO module"));
         CHECK(listing(dir.work) == before);

@@ -350,3 +350,20 @@ TEST_CASE("Closure tells outward from inward winding", "[analytic]") {
     std::swap(mixed.indices[4], mixed.indices[5]);
     CHECK(makeMesh(mixed, "mixed cube")->closure() == C::Open);
 }
+
+TEST_CASE("Mesh texture coordinates per metre: sqrt of uv area over world area", "[analytic]") {
+    // A 2 x 2 m square with u, v from 0 to 1: each triangle has world area 2 m2 and uv area 1/2,
+    // so uv_per_m = sqrt(0.5 / 2) = 0.5 /m (one texture repeat spans 2 m). Stretched to 8 x 2 m
+    // with the same UVs: sqrt(0.5 / 8) = 0.25 /m. Without UVs: 0.
+    TriangleMesh quad{{{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}},
+                      {0, 1, 2, 0, 2, 3},
+                      {0, 0, 1, 0, 1, 1, 0, 0, 1, 1, 0, 1},
+                      {}};
+    auto mesh = makeMesh(quad, "quad");
+    for (unsigned prim : {0u, 1u})
+        CHECK(mesh->shadingAt({1, 1, 0}, prim, 0.3, 0.3).uv_per_m == Approx(0.5));
+    for (Vec3& p : quad.positions) p.x *= 4;
+    CHECK(makeMesh(quad, "long quad")->shadingAt({4, 1, 0}, 1, 0.3, 0.3).uv_per_m == Approx(0.25));
+    TriangleMesh bare{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {0, 1, 2}, {}, {}};
+    CHECK(makeMesh(bare, "bare")->shadingAt({0.2, 0.2, 0}, 0, 0.2, 0.2).uv_per_m == 0.0);
+}

@@ -280,7 +280,7 @@ TEST_CASE("pbrt import: malformed input is an InputError naming the file and lin
         {"WorldBegin\nMaterial \"coateddiffuse\" \"float thickness\" -0.5\n",
          "test.pbrt:2: Material \"coateddiffuse\": \"thickness\" must be finite and >= 0"},
         {"WorldBegin\nMaterial \"coateddiffuse\" \"float thickness\" 1e999\n",
-         "test.pbrt:2: malformed number \"1e999\""},  // an infinite thickness
+         "test.pbrt:2: malformed number \"1e999\""},  // the tokenizer refuses infinities first
         {"WorldBegin\nShape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] "
          "\"integer indices\" [0 1 5]\n",
          "test.pbrt:2: Shape \"trianglemesh\": index 5 is out of range"},
