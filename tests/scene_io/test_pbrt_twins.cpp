@@ -5,16 +5,19 @@
 // Units (scene_io/pbrt_scene.h): pbrt-v4's int ybar L dl is Candela's luminance in cd/m2, so a
 // pbrt-v4 film value Y (sensor cie1931, iso 100, exposure 1: PixelSensor::ToSensorRGB averages
 // ybar(l) L(l) / pdf(l), with no 1 / int ybar) is the expected Candela luminance directly.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "mean_luminance.h"
 #include "picture_io/image_file.h"
 #include "scene_io/pbrt_scene.h"
 #include "scene_io/scene_loader.h"
 #include "support/exr_test_writer.h"
+#include "transport/light.h"
 #include "transport/renderer.h"
 
 using namespace candela;
@@ -250,4 +253,126 @@ TEST_CASE("pbrt twin: a goniometric light with power, its image's y/z swap and t
             "Shape \"bilinearmesh\" \"point3 P\" [-50 0 -50  50 0 -50  -50 0 50  50 0 50]\n";
         checkTwin(text, 0.5 * I / (M_PI * 4) * meanCos3(4, 16, 16), 16);
     }
+}
+
+namespace {
+
+// One shape of a loaded scene as data, independent of how it was split into triangles: its
+// distinct corners (sorted), its face normals (sorted) and area; or a sphere's centre and radius;
+// with what it reflects and emits at a few wavelengths.
+struct Piece {
+    std::vector<Vec3> corners, normals;  // a sphere: {center, (radius, 0, 0)}, no normals
+    double area_m2 = 0;
+    std::vector<double> albedo, emitted;
+};
+
+constexpr double kProbe_nm[] = {405, 455, 505, 555, 605, 655, 695};
+
+bool lexLess(const Vec3& a, const Vec3& b) {
+    if (a.x != b.x) return a.x < b.x;
+    if (a.y != b.y) return a.y < b.y;
+    return a.z < b.z;
+}
+
+// Sorted, with points closer than 1e-9 m (or normals closer than 1e-9) taken as one.
+std::vector<Vec3> distinct(std::vector<Vec3> v) {
+    std::sort(v.begin(), v.end(), lexLess);
+    std::vector<Vec3> out;
+    for (const Vec3& p : v) {
+        const bool seen = std::any_of(out.begin(), out.end(),
+                                      [&](const Vec3& q) { return length(p - q) < 1e-9; });
+        if (!seen) out.push_back(p);
+    }
+    return out;
+}
+
+std::vector<Piece> pieces(const Scene& scene) {
+    std::vector<Piece> out;
+    for (unsigned id = 0; id < scene.shapeCount(); ++id) {
+        const Scene::ShapeEntry& e = scene.shape(id);
+        Piece p;
+        Vec3 center, n(0, 1, 0);
+        double radius = 0;
+        bool inside = false;
+        if (const TriangleMesh* mesh = e.shape->triangles()) {
+            std::vector<Vec3> normals;
+            for (size_t t = 0; t + 2 < mesh->indices.size(); t += 3) {
+                const Vec3& a = mesh->positions[mesh->indices[t]];
+                const Vec3 c = cross(mesh->positions[mesh->indices[t + 1]] - a,
+                                     mesh->positions[mesh->indices[t + 2]] - a);
+                p.area_m2 += 0.5 * length(c);
+                normals.push_back(normalize(c));
+            }
+            p.corners = distinct(mesh->positions);
+            p.normals = distinct(normals);
+            n = normals.front();
+        } else if (e.shape->sphere(&center, &radius, &inside)) {
+            p.corners = {center, Vec3(radius, 0, 0)};
+        }
+        for (double nm : kProbe_nm) {
+            const SampledWavelengths wl = SampledWavelengths::fixed(nm);
+            const Vec3 z(0, 0, 1);
+            p.albedo.push_back(
+                e.material ? M_PI * e.material->eval(ShadingPoint{p.corners[0]}, z, z, wl)[0]
+                           : 0.0);
+            p.emitted.push_back(e.light ? e.light->emitted(n, n, wl)[0] : 0.0);
+            // One-sided emitters give nothing out of their back in both scenes.
+            if (e.light) CHECK(e.light->emitted(n, -n, wl)[0] == 0.0f);
+        }
+        out.push_back(p);
+    }
+    return out;
+}
+
+bool close(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (length(a[i] - b[i]) > 1e-9) return false;
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("pbrt twin: bench/scenes/cornell_pbrt.pbrt is data/scenes/cornell.json's scene",
+          "[pbrt][twin]") {
+    // bench_equal_error compares Candela's render of cornell.json with pbrt-v4's of this file; the
+    // comparison means something only if they are the same scene: the same view, the same
+    // surfaces facing the same way, albedos and relative emission spectrum.
+    const LoadedScene json = loadScene(CANDELA_SOURCE_DIR "/data/scenes/cornell.json");
+    const LoadedScene pbrt = loadScene(CANDELA_SOURCE_DIR "/bench/scenes/cornell_pbrt.pbrt");
+    REQUIRE(json.camera);
+    REQUIRE(pbrt.camera);
+    CHECK(length(json.camera->from - pbrt.camera->from) < 1e-12);
+    CHECK(length(normalize(json.camera->to - json.camera->from) -
+                 normalize(pbrt.camera->to - pbrt.camera->from)) < 1e-12);
+    CHECK(length(json.camera->up - pbrt.camera->up) < 1e-12);
+    CHECK(json.camera->fov_deg == Approx(pbrt.camera->fov_deg).epsilon(1e-12));
+    CHECK(json.camera->width * pbrt.camera->height == json.camera->height * pbrt.camera->width);
+
+    const std::vector<Piece> a = pieces(*json.scene), b = pieces(*pbrt.scene);
+    // 5 walls, the box, the sphere and the light.
+    CHECK(a.size() == 8);
+    REQUIRE(a.size() == b.size());
+    int emitters = 0;
+    for (const Piece& p : a) {
+        const auto match = std::find_if(
+            b.begin(), b.end(), [&](const Piece& q) { return close(p.corners, q.corners); });
+        INFO("the shape with the corner " << p.corners[0].x << " " << p.corners[0].y << " "
+                                          << p.corners[0].z);
+        REQUIRE(match != b.end());
+        CHECK(close(p.normals, match->normals));
+        CHECK(p.area_m2 == Approx(match->area_m2).epsilon(1e-12));
+        for (size_t i = 0; i < p.albedo.size(); ++i)
+            CHECK(p.albedo[i] == Approx(match->albedo[i]).epsilon(1e-6));
+        if (p.emitted[3] > 0) {
+            ++emitters;
+            // The units differ (1700 lm against pbrt's 1-nit D65): the spectra agree in shape.
+            for (size_t i = 0; i < p.emitted.size(); ++i)
+                CHECK(p.emitted[i] / p.emitted[3] ==
+                      Approx(match->emitted[i] / match->emitted[3]).epsilon(1e-5));
+        } else {
+            CHECK(match->emitted[3] == 0.0);
+        }
+    }
+    CHECK(emitters == 1);
 }
