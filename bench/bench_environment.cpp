@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <string>
 
+#include "bench_args.h"
 #include "picture_io/spectral_exr.h"
 #include "scene_io/scene_environment.h"
 #include "scene_io/scene_loader.h"
@@ -75,8 +76,12 @@ void writeRgbe(const std::string& path, int w, int h, const std::vector<ImagePla
 
 int main(int argc, char** argv) {
     int width = 4096;
-    for (int i = 1; i + 1 < argc; ++i)
-        if (std::strcmp(argv[i], "--width") == 0) width = std::atoi(argv[i + 1]);
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--width") == 0)
+            width = bench::intArg(argv[i], bench::valueOf(argc, argv, i), 2);
+        else
+            bench::badArgument(argv[i], "unknown option (bench_environment [--width N])");
+    }
     const int height = width / 2;
 
     auto t = Clock::now();

@@ -34,8 +34,6 @@
 // (bench_equal_error_cornell_reference_<spp>_seed2.lum, rendered with another seed than the images,
 // and bench_equal_error_pbrt_<pbrt scene stem>_reference_<spp>.lum) and reused; pbrt's scratch
 // files (the sampler wrapper scenes, EXRs and logs) go beside them.
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -49,6 +47,8 @@
 #include <vector>
 
 #include "app/scene_run.h"
+#include "bench_args.h"
+#include "bench_clock.h"
 #include "picture_io/image_file.h"
 #include "scene_io/scene_loader.h"
 #include "spectral/rgb_colorspace.h"
@@ -67,14 +67,6 @@ struct Image {
     double seconds = 0, cpu_seconds = 0;
 };
 
-// User + system CPU time of this process (RUSAGE_SELF) or of its finished children
-// (RUSAGE_CHILDREN), s. Less sensitive than wall time to other jobs on a shared machine.
-double cpuSeconds(int who) {
-    rusage u{};
-    getrusage(who, &u);
-    return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
 // Seeds: the measured images use kImageSeed; Candela's reference another seed, so that the
 // images' samples are not among the reference's (with one seed, the first n samples of a pixel
 // are the same paths at every spp, and an n-spp image would be a part of its own reference).
@@ -90,12 +82,12 @@ Image render(const LoadedScene& s, SamplerKind kind, int spp, int threads,
     PathSettings path = pathSettings(s);
     path.max_depth = kMaxDepth;
     path.sampler = kind;
-    const double cpu0 = cpuSeconds(RUSAGE_SELF);
+    const double cpu0 = bench::processCpu_s();
     const auto t0 = Clock::now();
     renderCamera(*s.scene, camera, path, spp, seed, threads, film);
     Image im;
     im.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    im.cpu_seconds = cpuSeconds(RUSAGE_SELF) - cpu0;
+    im.cpu_seconds = bench::processCpu_s() - cpu0;
     for (int y = 0; y < kSide; ++y)
         for (int x = 0; x < kSide; ++x)
             im.luminance.push_back(film.totals(x, y)[SpectralEstimator::kPhotometric]);
@@ -152,12 +144,12 @@ PbrtImage renderPbrt(const std::string& pbrt, const std::string& scene,
     const std::string cmd = "\"" + pbrt + "\" --nthreads " + std::to_string(threads) + " --spp " +
                             std::to_string(spp) + " --outfile \"" + exr + "\" \"" + wrapper +
                             "\" > \"" + log + "\" 2>&1";
-    const double cpu0 = cpuSeconds(RUSAGE_CHILDREN);
+    const double cpu0 = bench::childrenCpu_s();
     const auto t0 = Clock::now();
     const int rc = std::system(cmd.c_str());
     PbrtImage im;
     im.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    im.cpu_seconds = cpuSeconds(RUSAGE_CHILDREN) - cpu0;
+    im.cpu_seconds = bench::childrenCpu_s() - cpu0;
     if (rc != 0) {
         std::fprintf(stderr, "pbrt failed (%d): %s\nsee %s\n", rc, cmd.c_str(), log.c_str());
         std::exit(1);
@@ -232,19 +224,25 @@ int main(int argc, char** argv) {
     int reference_spp = 2048, threads = 2, pbrt_spp = 64, repeats = 1;
     std::vector<int> spps = {16, 32, 64, 128};
     std::string pbrt, pbrt_scene = CANDELA_BENCH_DIR "/scenes/cornell_pbrt.pbrt";
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string a = argv[i], v = argv[i + 1];
-        if (a == "--reference-spp") reference_spp = std::atoi(v.c_str());
-        if (a == "--threads") threads = std::atoi(v.c_str());
-        if (a == "--pbrt") pbrt = v;
-        if (a == "--pbrt-scene") pbrt_scene = v;
-        if (a == "--pbrt-spp") pbrt_spp = std::atoi(v.c_str());
-        if (a == "--repeat") repeats = std::max(1, std::atoi(v.c_str()));
-        if (a == "--spp") {
-            spps.clear();
-            std::stringstream ss(v);
-            for (std::string t; std::getline(ss, t, ',');) spps.push_back(std::atoi(t.c_str()));
-        }
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--reference-spp")
+            reference_spp = bench::intArg(a, bench::valueOf(argc, argv, i));
+        else if (a == "--threads")
+            threads = bench::intArg(a, bench::valueOf(argc, argv, i));
+        else if (a == "--pbrt")
+            pbrt = bench::valueOf(argc, argv, i);
+        else if (a == "--pbrt-scene")
+            pbrt_scene = bench::valueOf(argc, argv, i);
+        else if (a == "--pbrt-spp")
+            pbrt_spp = bench::intArg(a, bench::valueOf(argc, argv, i));
+        else if (a == "--repeat")
+            repeats = bench::intArg(a, bench::valueOf(argc, argv, i));
+        else if (a == "--spp")
+            spps = bench::intListArg(a, bench::valueOf(argc, argv, i));
+        else
+            bench::badArgument(
+                a, "unknown option (see the usage at the top of bench_equal_error.cpp)");
     }
     const LoadedScene s = loadScene(CANDELA_DATA_DIR "/scenes/cornell.json");
     const std::string stem = argv[0];

@@ -17,7 +17,6 @@
 // file back and checks every value is bit-identical. "MB/s" is uncompressed pixel data over the
 // wall time; "peak MB" is the process's VmHWM after the write (the image itself is most of it:
 // a writer that copied the image would raise it by the image's size).
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -33,6 +32,8 @@
 #include <thread>
 #include <vector>
 
+#include "bench_args.h"
+#include "bench_clock.h"
 #include "picture_io/spectral_exr.h"
 #include "picture_io/spectral_image.h"
 #include "transport/spectral_estimator.h"
@@ -145,14 +146,6 @@ SpectralImage syntheticImage(int width, int height, double bin_nm, int spp, int 
     return img;
 }
 
-// User plus system CPU seconds of the whole process so far (all threads): less disturbed by other
-// processes on the machine than wall time.
-double cpuSeconds() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
 double peakResident_MB() {
     std::ifstream in("/proc/self/status");
     std::string line;
@@ -178,17 +171,17 @@ int main(int argc, char** argv) {
     bool verify = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        auto value = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+        auto value = [&] { return bench::valueOf(argc, argv, i); };
         if (a == "--width")
-            width = std::atoi(value().c_str());
+            width = bench::intArg(a, value());
         else if (a == "--height")
-            height = std::atoi(value().c_str());
+            height = bench::intArg(a, value());
         else if (a == "--bin-nm")
-            bin_nm = std::atof(value().c_str());
+            bin_nm = bench::positiveArg(a, value());
         else if (a == "--spp")
-            spp = std::atoi(value().c_str());
+            spp = bench::intArg(a, value());
         else if (a == "--threads")
-            threads = std::atoi(value().c_str());
+            threads = bench::intArg(a, value(), 0);
         else if (a == "--dir")
             dir = value();
         else if (a == "--only")
@@ -245,14 +238,14 @@ int main(int argc, char** argv) {
             for (const std::string& tile : split(tiles)) {
                 SpectralExrWriteOptions o;
                 o.compression = *c;
-                o.zip_level = zip ? std::atoi(level.c_str()) : 1;
+                o.zip_level = zip ? bench::intArg("--zip-levels", level) : 1;
                 o.threads = threads;
-                o.tile_size = std::atoi(tile.c_str());
+                o.tile_size = bench::intArg("--tile", tile, 0);
                 const auto start = Clock::now();
-                const double cpu0 = cpuSeconds();
+                const double cpu0 = bench::processCpu_s();
                 writeSpectralExr(path.string(), img, o);
                 const double s = std::chrono::duration<double>(Clock::now() - start).count();
-                const double cpu = cpuSeconds() - cpu0;
+                const double cpu = bench::processCpu_s() - cpu0;
                 const double MB = fs::file_size(path) / 1e6;
                 const double peak_MB = peakResident_MB();  // before reading back
                 std::string exact;

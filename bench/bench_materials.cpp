@@ -15,6 +15,7 @@
 #include <string>
 
 #include "app/scene_run.h"
+#include "bench_args.h"
 #include "scene_io/scene_loader.h"
 #include "transport/renderer.h"
 
@@ -60,12 +61,12 @@ int main(int argc, char** argv) {
     int spp = 16, threads = 0, repeat = 3;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--spp" && i + 1 < argc)
-            spp = std::atoi(argv[++i]);
-        else if (a == "--threads" && i + 1 < argc)
-            threads = std::atoi(argv[++i]);
-        else if (a == "--repeat" && i + 1 < argc)
-            repeat = std::max(1, std::atoi(argv[++i]));
+        if (a == "--spp")
+            spp = bench::intArg(a, bench::valueOf(argc, argv, i));
+        else if (a == "--threads")
+            threads = bench::intArg(a, bench::valueOf(argc, argv, i), 0);
+        else if (a == "--repeat")
+            repeat = bench::intArg(a, bench::valueOf(argc, argv, i));
         else if (a == "--diffuse" && i + 1 < argc)
             diffuse_path = argv[++i];
         else if (a == "--variant" && i + 1 < argc)

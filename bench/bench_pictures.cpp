@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.h"
 #include "picture_io/display_picture.h"
 #include "picture_io/falsecolor.h"
 #include "picture_io/lux_map.h"
@@ -59,8 +60,12 @@ int main(int argc, char** argv) {
     }
     const std::filesystem::path dir = argv[1];
     int repeat = 50;
-    for (int i = 2; i + 1 < argc; ++i)
-        if (std::string(argv[i]) == "--repeat") repeat = std::atoi(argv[++i]);
+    for (int i = 2; i < argc; ++i) {
+        if (std::string(argv[i]) == "--repeat")
+            repeat = bench::intArg(argv[i], bench::valueOf(argc, argv, i));
+        else
+            bench::badArgument(argv[i], "unknown option (bench_pictures FOLDER [--repeat N])");
+    }
 
     const SpectralImage image = readSpectralExr((dir / "cornell.exr").string());
     std::ifstream sensors_in(dir / "cornell.sensors.json");

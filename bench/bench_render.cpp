@@ -25,23 +25,18 @@
 #include <string>
 #include <vector>
 
+#include "bench_args.h"
+#include "bench_clock.h"
 #include "scene_io/scene_loader.h"
 #include "transport/renderer.h"
 
 using namespace candela;
 using Clock = std::chrono::steady_clock;
 
-// CPU seconds used so far by the whole process (all threads) or by the calling thread: on a
-// shared machine these, unlike the wall clock, do not count the time other programs had the cores.
-double cpu_s(clockid_t clock) {
-    timespec t{};
-    clock_gettime(clock, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-double processCpu_s() { return cpu_s(CLOCK_PROCESS_CPUTIME_ID); }
+using bench::processCpu_s;
 // A one-thread render runs on the calling thread alone (TBB's limit of 1 leaves the workers
 // asleep), so its CPU time is this thread's.
-double threadCpu_s() { return cpu_s(CLOCK_THREAD_CPUTIME_ID); }
+using bench::threadCpu_s;
 
 int main(int argc, char** argv) {
     std::string path = CANDELA_DATA_DIR "/scenes/cornell.json";
@@ -50,21 +45,26 @@ int main(int argc, char** argv) {
     SamplerKind sampler = SamplerKind::Sobol;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--spp" && i + 1 < argc)
-            spp = std::atoi(argv[++i]);
-        else if (a == "--threads" && i + 1 < argc)
-            threads = std::atoi(argv[++i]);
-        else if (a == "--repeat" && i + 1 < argc)
-            repeat = std::max(1, std::atoi(argv[++i]));
-        else if (a == "--sampler" && i + 1 < argc)
-            sampler = std::string(argv[++i]) == "independent" ? SamplerKind::Independent
-                                                              : SamplerKind::Sobol;
-        else if (a == "--variance" && i + 1 < argc)
-            variance_renders = std::max(2, std::atoi(argv[++i]));
-        else if (a == "--render-only")
+        if (a == "--spp") {
+            spp = bench::intArg(a, bench::valueOf(argc, argv, i));
+        } else if (a == "--threads") {
+            threads = bench::intArg(a, bench::valueOf(argc, argv, i), 0);
+        } else if (a == "--repeat") {
+            repeat = bench::intArg(a, bench::valueOf(argc, argv, i));
+        } else if (a == "--sampler") {
+            const std::string v = bench::valueOf(argc, argv, i);
+            if (v != "sobol" && v != "independent")
+                bench::badArgument(a, "'" + v + "' is neither sobol nor independent");
+            sampler = v == "independent" ? SamplerKind::Independent : SamplerKind::Sobol;
+        } else if (a == "--variance") {
+            variance_renders = bench::intArg(a, bench::valueOf(argc, argv, i), 2);
+        } else if (a == "--render-only") {
             render_only = true;
-        else
+        } else if (a.rfind("--", 0) == 0) {
+            bench::badArgument(a, "unknown option (see the usage at the top of bench_render.cpp)");
+        } else {
             path = a;
+        }
     }
     const LoadedScene s = loadScene(path);
     if (!s.camera) {

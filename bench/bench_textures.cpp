@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 
+#include "bench_args.h"
 #include "picture_io/png_writer.h"
 #include "scene_io/image_texture.h"
 #include "spectral/rgb_to_spectrum.h"
@@ -77,10 +78,16 @@ int main(int argc, char** argv) {
     int size = 512, noise_size = 0;  // noise_size 0: the same as size
     bool keep = false;               // --keep: leave the texture files in the temp folder
     for (int i = 1; i < argc; ++i) {
-        if (std::string(argv[i]) == "--keep") keep = true;
-        if (i + 1 >= argc) break;
-        if (std::string(argv[i]) == "--size") size = std::atoi(argv[++i]);
-        if (std::string(argv[i]) == "--noise-size") noise_size = std::atoi(argv[++i]);
+        const std::string a = argv[i];
+        if (a == "--keep")
+            keep = true;
+        else if (a == "--size")
+            size = bench::intArg(a, bench::valueOf(argc, argv, i));
+        else if (a == "--noise-size")
+            noise_size = bench::intArg(a, bench::valueOf(argc, argv, i));
+        else
+            bench::badArgument(
+                a, "unknown option (bench_textures [--size N] [--noise-size N] [--keep])");
     }
     if (noise_size <= 0) noise_size = size;
 
