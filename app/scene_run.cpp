@@ -17,6 +17,7 @@ PathSettings pathSettings(const LoadedScene& s) {
     PathSettings p;
     p.max_depth = s.max_depth;
     p.sampler = s.sampler;
+    p.behind_diffuse = s.behind_diffuse;
     return p;
 }
 
@@ -49,6 +50,7 @@ FilmMetadata filmMetadata(const LoadedScene& s, const RunOverrides& o, int spp) 
     meta.max_depth = s.max_depth;
     meta.wavelengths_per_sample = s.spectral.wavelengths_per_sample;
     meta.sampler = s.sampler == SamplerKind::Sobol ? "sobol" : "independent";
+    meta.light_sampling = lightSamplingName(s.behind_diffuse);
     return meta;
 }
 

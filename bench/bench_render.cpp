@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
     PathSettings path_settings;
     path_settings.max_depth = s.max_depth;
     path_settings.sampler = sampler;
+    path_settings.behind_diffuse = s.behind_diffuse;  // render.light_sampling
     const int all_threads = threads > 0 ? threads : tbb::info::default_concurrency();
 
     if (variance_renders > 0) {

@@ -13,7 +13,7 @@
 // R / h bounds both the angle the rectangle subtends (below 2 atan(R / h)) and how much the area
 // pdf d^2 / (A cos) varies over it.
 //
-// Why solid angle by default, and 0.5 behind a diffuse bounce (measured, never asserted; one
+// Why solid angle by default, and 0.5 behind diffuse bounces (measured, never asserted; one
 // thread, `bench_render --variance 12` = luminance variance over 12 seeds times CPU time, and
 // `candela measure` sensors' squared relative standard error times CPU time):
 // - Under Owen-scrambled Sobol' points a flat integrand converges much faster than 1/sqrt(n).
@@ -34,6 +34,12 @@
 //   1.5 m above a floor (R / h = 0.94) seen by a sensor through the floor had 4.9x the variance
 //   (tests/transport/test_closed_forms.cpp's "light seen after a diffuse bounce" with the panel
 //   at 1.5 m instead of 3 m: standard error 0.31 against 0.14 at 8192 spp), hence 0.5.
+// - The path tracer samples in solid angle also one diffuse bounce in (the first vertex a
+//   sensor's ray finds; PathSettings::behind_diffuse_bounces = 2): sensors facing a lit floor
+//   (bench/scenes/sensors_over_lit_floor.json, R / h = 0.35 at the floor) see the light through
+//   that one bounce alone, and get 1.46x the efficiency; the Cornell box sensors 0.97-0.99x and
+//   its camera 0.98-1.01x. Solid angle at every vertex: the same 1.47x on the floor sensors,
+//   0.86x on the Cornell box sensors.
 #include <cmath>
 #include <memory>
 

@@ -33,8 +33,8 @@ namespace candela {
 //   1/sqrt(n): where the light reaches the image directly it is worth its extra cost many times.
 // - Economical: area sampling where the shape is small seen from the point (a rectangle whose
 //   half-diagonal is below half its distance from the plane), solid angle elsewhere. For vertices
-//   behind a diffuse bounce, where the path's other dimensions decide the noise and the cheaper
-//   sample wins (transport/path_tracer.cpp; measured in geometry/rectangle.cpp).
+//   behind two or more diffuse bounces, where the path's other dimensions decide the noise and
+//   the cheaper sample wins (transport/path_tracer.cpp; measured in geometry/rectangle.cpp).
 enum class LightSampling { SolidAngle, Economical };
 
 struct ShapeSample {

@@ -68,6 +68,7 @@ SpectralImage filmToImage(Film&& film, const FilmMetadata& meta) {
     a["maxDepth"] = std::to_string(meta.max_depth);
     a["wavelengthsPerSample"] = std::to_string(meta.wavelengths_per_sample);
     a["sampler"] = meta.sampler;
+    a["lightSampling"] = meta.light_sampling;
     a["spectralBinEstimator"] =
         "mean of the wavelength samples in the bin, weighted by 1/pdf; bins without a sample "
         "interpolated linearly between their neighbours";

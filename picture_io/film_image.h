@@ -22,6 +22,7 @@ struct FilmMetadata {
     int max_depth = 0;
     int wavelengths_per_sample = 4;
     std::string sampler = "sobol";  // "sobol" or "independent" (transport/sampler.h)
+    std::string light_sampling = "auto";  // "auto" or "solid_angle" (render.light_sampling)
 };
 
 // Consumes the film: its spectral buffer becomes the image's (film.h says what the bins hold).

@@ -78,7 +78,7 @@ class Loader {
 
     void render(const json& v, const JsonLoc& at) {
         ctx_.object(v, at);
-        ctx_.checkKeys(v, at, {"spp", "max_depth", "seed", "sampler"});
+        ctx_.checkKeys(v, at, {"spp", "max_depth", "seed", "sampler", "light_sampling"});
         if (auto* x = ctx_.find(v, "spp")) out_.spp = ctx_.integer(*x, at.key("spp"), 1, 1 << 24);
         if (auto* x = ctx_.find(v, "max_depth"))
             out_.max_depth = ctx_.integer(*x, at.key("max_depth"), 0, 100000);
@@ -93,6 +93,16 @@ class Loader {
             else
                 ctx_.fail(at.key("sampler"),
                           "unknown sampler \"" + name + "\" (known: \"sobol\", \"independent\")");
+        }
+        if (auto* x = ctx_.find(v, "light_sampling")) {
+            const std::string name = ctx_.string(*x, at.key("light_sampling"));
+            if (name == "auto")
+                out_.behind_diffuse = LightSampling::Economical;
+            else if (name == "solid_angle")
+                out_.behind_diffuse = LightSampling::SolidAngle;
+            else
+                ctx_.fail(at.key("light_sampling"), "unknown light sampling \"" + name +
+                                                        "\" (known: \"auto\", \"solid_angle\")");
         }
     }
 

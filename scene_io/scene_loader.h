@@ -44,6 +44,10 @@ struct LoadedScene {
     int max_depth = 64;
     uint64_t seed = 0;
     SamplerKind sampler = SamplerKind::Sobol;  // "render": {"sampler": ...}
+    // "render": {"light_sampling": "auto" | "solid_angle"}: how vertices behind two or more
+    // diffuse bounces sample lights (PathSettings::behind_diffuse); the others sample in solid
+    // angle either way.
+    LightSampling behind_diffuse = LightSampling::Economical;
     std::optional<CameraSpec> camera;
     std::vector<SensorSpec> sensors;
     OutputSpec outputs;
@@ -54,6 +58,11 @@ struct LoadedScene {
     // also printed on stderr as "candela: warning: ...".
     std::vector<std::string> warnings;
 };
+
+// The scene file's name of a light sampling (render.light_sampling): "auto" or "solid_angle".
+inline const char* lightSamplingName(LightSampling how) {
+    return how == LightSampling::SolidAngle ? "solid_angle" : "auto";
+}
 
 // pbrt-v4 files (scene_io/pbrt_scene.h): whether unsupported statements and parameters are
 // errors rather than warnings for loads that do not say (the CLI's --strict on render, measure

@@ -169,7 +169,7 @@ SampledSpectrum PathTracer::directLight(const Vertex& v, const SpectrumTexture* 
 
 SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, const Vertex* from,
                                   double from_pdf, bool from_specular, LightSampling from_how,
-                                  bool diffused, SampledWavelengths& wl, Sampler& sampler,
+                                  int diffuse_bounces, SampledWavelengths& wl, Sampler& sampler,
                                   RayCone cone) const {
     SampledSpectrum L(0.0f);
     // The last scattering vertex (the MIS partner of emitters the path hits): its position, the
@@ -225,7 +225,9 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
 
         cone = cone.after(hit.t);  // where it meets this surface, and where the next ray starts
         const Vertex vertex = makeVertex(hit, m, wo, cone.width_m);
-        const LightSampling how = diffused ? settings_.behind_diffuse : LightSampling::SolidAngle;
+        const LightSampling how = diffuse_bounces >= settings_.behind_diffuse_bounces
+                                      ? settings_.behind_diffuse
+                                      : LightSampling::SolidAngle;
         BsdfSample bs;
         double u_rr;
         if (m->passesShadowRays()) {
@@ -282,7 +284,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
         prev_pdf = bs.pdf;
         prev_specular = isSpecular(bs.flags);
         prev_how = how;
-        if (bs.flags & kBsdfDiffuse) diffused = true;
+        if (bs.flags & kBsdfDiffuse) ++diffuse_bounces;
         ++depth;
     }
 }
@@ -306,8 +308,8 @@ void PathTracer::setRayLogForThisThread(RayLog* log) { t_ray_log = log; }
 
 SampledSpectrum PathTracer::radiance(const Ray& ray, SampledWavelengths& wl, Sampler& sampler,
                                      const RayCone& cone) const {
-    return trace(ray, SampledSpectrum(1.0f), 0, nullptr, 0.0, false, LightSampling::SolidAngle,
-                 false, wl, sampler, cone);
+    return trace(ray, SampledSpectrum(1.0f), 0, nullptr, 0.0, false, LightSampling::SolidAngle, 0,
+                 wl, sampler, cone);
 }
 SampledSpectrum PathTracer::radiance(const Ray& ray, const SampledWavelengths& wl, Sampler& sampler,
                                      const RayCone& cone) const {
@@ -327,14 +329,14 @@ SampledSpectrum PathTracer::irradiance(const Vec3& p, const Vec3& n, SampledWave
     v.at.p = p;
     v.wo = Vec3(0, 0, 1);
     // The sensor's own point samples lights in solid angle; the vertices its cosine-distributed
-    // rays find are behind a diffuse bounce.
+    // rays find are behind one diffuse bounce (the virtual white's).
     SampledSpectrum lo =
         directLight(v, nullptr, wl, sampler, skip_delta_direct, LightSampling::SolidAngle);
     const Sample2D u = sampler.get2D();
     const BsdfSample bs = sensor_white_.sample(v.at, v.wo, wl, 0.0, u.u, u.v);
     if (bs.valid()) {
         const Ray ray = spawnRay(p, n, v.shading.toWorld(bs.wi), INFINITY);
-        lo += trace(ray, bs.weight(), 1, &v, bs.pdf, false, LightSampling::SolidAngle, true, wl,
+        lo += trace(ray, bs.weight(), 1, &v, bs.pdf, false, LightSampling::SolidAngle, 1, wl,
                     sampler);
     }
     return lo * static_cast<float>(kPi);

@@ -43,11 +43,14 @@ struct PathSettings {
     // How camera and sensor samples draw their numbers (sampler.h). The path tracer itself takes
     // whatever Sampler it is given.
     SamplerKind sampler = SamplerKind::Sobol;
-    // How lights are sampled at vertices behind a diffuse bounce (geometry/shape.h). Vertices
-    // reached from the camera or a sensor through delta or glossy lobes alone sample in solid
-    // angle; behind the first diffuse bounce the path's other dimensions dominate the noise and
-    // the cheaper area samples of small lights win. SolidAngle everywhere is for comparisons.
+    // How lights are sampled at vertices behind at least behind_diffuse_bounces diffuse bounces
+    // (geometry/shape.h; a sensor's own point counts as one); the others sample in solid angle.
+    // There the path's other dimensions dominate the noise and the cheaper area samples of small
+    // lights win; at the camera's and sensors' own vertices and at the first vertex a sensor's
+    // ray finds, solid angle wins (rectangle.cpp has the measurements). SolidAngle everywhere is
+    // render.light_sampling "solid_angle".
     LightSampling behind_diffuse = LightSampling::Economical;
+    int behind_diffuse_bounces = 2;
 };
 
 // One pane a shadow ray crossed, with the cosine of the crossing.
@@ -124,11 +127,11 @@ class PathTracer {
                     std::vector<PaneCrossing>* panes) const;
     // The loop shared by camera rays and continuations from a first vertex (`from`, or none for a
     // camera ray, which has met no diffuse bounce yet); `from_how` is the light sampling `from`
-    // used (the MIS partner of a light the ray hits), `diffused` whether the ray leaves a
-    // diffuse lobe; `cone` is the first ray's.
+    // used (the MIS partner of a light the ray hits), `diffuse_bounces` the diffuse lobes the
+    // path has left so far; `cone` is the first ray's.
     SampledSpectrum trace(Ray ray, SampledSpectrum beta, int depth, const Vertex* from,
                           double from_pdf, bool from_specular, LightSampling from_how,
-                          bool diffused, SampledWavelengths& wl, Sampler& sampler,
+                          int diffuse_bounces, SampledWavelengths& wl, Sampler& sampler,
                           RayCone cone = {}) const;
 
     const Scene& scene_;

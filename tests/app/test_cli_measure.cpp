@@ -439,3 +439,59 @@ TEST_CASE("measure bad input: --seed out of range", "[io]") {
         CHECK_THAT(r.err, Contains("seed"));
     }
 }
+
+TEST_CASE("render.light_sampling: auto and solid_angle agree within their standard errors",
+          "[io]") {
+    // Sensors 1 m above a grey floor, facing it, under a 1 x 1 m panel 2 m up, beside a grey
+    // wall: the light they get comes off the floor and the wall. Vertices two diffuse bounces in
+    // (the sensor's own counts as one) sample the panel by area under "auto" where R / h < 0.5
+    // and by solid angle under "solid_angle": different estimators of one irradiance (the
+    // closed form is pinned in tests/transport/test_closed_forms.cpp, "light seen after a
+    // diffuse bounce").
+    TempDir dir;
+    json scene = {
+        {"format", "candela/1"},
+        {"render", {{"spp", 1024}, {"max_depth", 4}}},
+        {"materials",
+         {{"grey", {{"type", "diffuse"}, {"albedo", 0.5}}},
+          {"black", {{"type", "diffuse"}, {"albedo", 0}}}}},
+        {"shapes",
+         {{{"type", "rectangle"},
+           {"origin", {-5, 0, -5}},
+           {"edge_u", {0, 0, 10}},
+           {"edge_v", {10, 0, 0}},
+           {"material", "grey"}},
+          {{"type", "rectangle"},
+           {"origin", {3, 0, -5}},
+           {"edge_u", {0, 3, 0}},
+           {"edge_v", {0, 0, 10}},
+           {"material", "grey"}},
+          {{"type", "rectangle"},
+           {"origin", {-0.5, 2, -0.5}},
+           {"edge_u", {1, 0, 0}},
+           {"edge_v", {0, 0, 1}},
+           {"material", "black"},
+           {"emission", {{"spectrum", "D65"}, {"flux", {{"value", 1000}, {"unit", "lm"}}}}}}}},
+        {"sensors",
+         {{{"name", "down"},
+           {"type", "irradiance"},
+           {"normal", {0, -1, 0}},
+           {"points", {{0, 1, 0}, {0.5, 1, 0}, {1, 1, 0.5}, {2, 1, 0}}}}}}};
+    const json by_default = measure(dir, scene, "--threads 1");
+    scene["render"]["light_sampling"] = "auto";
+    const json automatic = measure(dir, scene, "--threads 1");
+    scene["render"]["light_sampling"] = "solid_angle";
+    const json solid = measure(dir, scene, "--threads 1");
+    CHECK(by_default == automatic);
+    const auto& a = automatic["sensors"][0];
+    const auto& s = solid["sensors"][0];
+    for (size_t i = 0; i < 4; ++i) {
+        const double ea = a["illuminance_lx"][i], es = s["illuminance_lx"][i];
+        const double sa = a["illuminance_stderr_lx"][i], ss = s["illuminance_stderr_lx"][i];
+        CAPTURE(i, ea, sa, es, ss);
+        CHECK(ea > 1);
+        CHECK(std::abs(ea - es) < 4 * std::hypot(sa, ss));
+        CHECK(ea != es);  // the setting reaches the renderer
+        CHECK(sa < 0.01 * ea);
+    }
+}

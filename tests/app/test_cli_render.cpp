@@ -653,3 +653,16 @@ TEST_CASE("render whose last output cannot be written leaves no output at all", 
     INFO("files after: " << describe(after));
     CHECK(after == before);
 }
+
+TEST_CASE("render.light_sampling names the strategy in the EXR header", "[io]") {
+    TempDir dir;
+    json scene = tinyScene();
+    writeScene(dir, scene, "tiny.json");
+    REQUIRE(cli("render tiny.json --quiet", dir).exit_code == 0);
+    CHECK(readExrPlanes((dir.work / "tiny.exr").string()).attributes.at("lightSampling") == "auto");
+    scene["render"]["light_sampling"] = "solid_angle";
+    writeScene(dir, scene, "tiny.json");
+    REQUIRE(cli("render tiny.json --quiet", dir).exit_code == 0);
+    CHECK(readExrPlanes((dir.work / "tiny.exr").string()).attributes.at("lightSampling") ==
+          "solid_angle");
+}

@@ -154,6 +154,9 @@ TEST_CASE("bad scene input names the file, the line and the key path", "[io]") {
         {"unknown sampler",
          "{\"format\": \"candela/1\", \"render\": {\"sampler\": \"halton\"}}",
          "render.sampler"},
+        {"unknown light sampling",
+         "{\"format\": \"candela/1\", \"render\": {\"light_sampling\": \"area\"}}",
+         "render.light_sampling"},
         {"sampler not a string",
          "{\"format\": \"candela/1\", \"render\": {\"sampler\": 3}}", "render.sampler"},
         {"too many wavelengths per sample",
@@ -184,6 +187,15 @@ TEST_CASE("render.sampler: sobol by default, independent on request", "[io]") {
               .sampler == SamplerKind::Independent);
     CHECK(load("{\"format\": \"candela/1\", \"render\": {\"sampler\": \"sobol\"}}").sampler ==
           SamplerKind::Sobol);
+}
+
+TEST_CASE("render.light_sampling: auto by default, solid_angle on request", "[io]") {
+    CHECK(load("{\"format\": \"candela/1\"}").behind_diffuse == LightSampling::Economical);
+    CHECK(load("{\"format\": \"candela/1\", \"render\": {\"light_sampling\": \"auto\"}}")
+              .behind_diffuse == LightSampling::Economical);
+    CHECK(load("{\"format\": \"candela/1\", \"render\": {\"light_sampling\": "
+               "\"solid_angle\"}}")
+              .behind_diffuse == LightSampling::SolidAngle);
 }
 
 TEST_CASE("error lines point at the offending value", "[io]") {

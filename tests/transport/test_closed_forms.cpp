@@ -200,11 +200,13 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
           "[statistical]") {
     // A 2 x 2 m Lambertian panel (L = 1 W/m2/sr/nm, facing down, absorbing) 3 m above a 20 x 20 m
     // floor of albedo rho; an irradiance sensor 1.2 m up faces the floor, so everything it gets
-    // has been reflected once. The floor's vertices are behind a diffuse bounce: with
-    // LightSampling::Economical they sample the panel by area where R / h < 0.5 (h = 3 m, the
-    // half-diagonal 1.41 m: all of the floor), with SolidAngle
-    // uniformly in its solid angle, and BSDF rays from them that hit the panel take MIS weights
-    // against that same strategy (a mismatch would bias one of the two). Expected value, by
+    // has been reflected once. The floor's vertices are behind one diffuse bounce (the sensor's
+    // virtual white). With LightSampling::Economical from the first bounce on
+    // (behind_diffuse_bounces = 1) they sample the panel by area where R / h < 0.5 (h = 3 m, the
+    // half-diagonal 1.41 m: all of the floor), with SolidAngle uniformly in its solid angle, and
+    // BSDF rays from them that hit the panel take MIS weights against that same strategy (a
+    // mismatch would bias one of the two). With the default, Economical from the second bounce
+    // on, they sample in solid angle: the very samples of SolidAngle. Expected value, by
     // quadrature and not by the code under test:
     //   E_floor(x) = L pi F(x), F from a differential area to a parallel rectangle with a corner
     //   above it (Howell's catalogue of configuration factors),
@@ -275,19 +277,28 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
     onto_floor.origin = {on_floor.x, 2.0, on_floor.z};
     onto_floor.direction = {0, -1, 0};
     const double expected_L_nm = rho / kPi * floorIrradiance(on_floor.x, on_floor.z);
-    double estimates[2];
+    struct Setting {
+        const char* name;
+        LightSampling how;
+        int bounces;
+    };
+    const Setting settings_tried[] = {
+        {"economical from the first bounce", LightSampling::Economical, 1},
+        {"the default", LightSampling::Economical, 2},
+        {"solid angle", LightSampling::SolidAngle, 1}};
+    double estimates[3];
     int j = 0;
-    for (const LightSampling how : {LightSampling::Economical, LightSampling::SolidAngle}) {
+    for (const Setting& tried : settings_tried) {
         SensorSettings settings;
         settings.spp = 65536;  // a standard error of 0.02%: an MIS mismatch biases by 0.2%
         settings.seed = 3;
         settings.path.max_depth = 16;
-        settings.path.behind_diffuse = how;
+        settings.path.behind_diffuse = tried.how;
+        settings.path.behind_diffuse_bounces = tried.bounces;
         const std::vector<SensorResult> results = evaluateSensors(scene, {s, up}, settings);
         const SensorResult& r = results.at(0);
-        INFO((how == LightSampling::Economical ? "economical" : "solid angle")
-             << ": E = " << r.radiometric[0] << " +- " << r.radiometric_stderr[0] << " expected "
-             << expected);
+        INFO(tried.name << ": E = " << r.radiometric[0] << " +- " << r.radiometric_stderr[0]
+                        << " expected " << expected);
         CHECK(std::abs(r.radiometric[0] - expected) <
               4 * r.radiometric_stderr[0] + 1e-4 * expected);
         CHECK(r.radiometric_stderr[0] < 0.01 * expected);
@@ -303,5 +314,6 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
                                     << expected_L_nm);
         CHECK(std::abs(L.mean - expected_L_nm) < 4 * L.stderr_ + 1e-5 * expected_L_nm);
     }
-    CHECK(estimates[0] != estimates[1]);  // the two strategies drew different samples
+    CHECK(estimates[0] != estimates[2]);  // the two strategies drew different samples
+    CHECK(estimates[1] == estimates[2]);  // the default samples in solid angle one bounce in
 }
