@@ -53,7 +53,8 @@ std::map<std::string, std::string> runIdentity(const LoadedScene& s, const RunOv
     id["spp"] = std::to_string(spp);
     id["seed"] = std::to_string(effectiveSeed(s, run));
     id["sampler"] = s.sampler == SamplerKind::Sobol ? "sobol" : "independent";
-    id["light_sampling"] = lightSamplingName(s.behind_diffuse);
+    id["light_sampling"] = std::string(lightSamplingName(s.behind_diffuse)) + ", from bounce " +
+                           std::to_string(pathSettings(s).behind_diffuse_bounces);
     id["max_depth"] = std::to_string(s.max_depth);
     id["wavelengths_per_sample"] = std::to_string(s.spectral.wavelengths_per_sample);
     id["wavelength_range_nm"] = number(s.spectral.min_nm) + "-" + number(s.spectral.max_nm);

@@ -13,13 +13,6 @@ void validateOverrides(const RunOverrides& o) {
     if (o.threads < 0) throw InputError("--threads must not be negative");
 }
 
-PathSettings pathSettings(const LoadedScene& s) {
-    PathSettings p;
-    p.max_depth = s.max_depth;
-    p.sampler = s.sampler;
-    p.behind_diffuse = s.behind_diffuse;
-    return p;
-}
 
 int effectiveSpp(const LoadedScene& s, const RunOverrides& o) { return o.spp ? *o.spp : s.spp; }
 uint64_t effectiveSeed(const LoadedScene& s, const RunOverrides& o) {

@@ -25,7 +25,6 @@ struct RunOverrides {
 // CLI11 options shared by the commands (adds --spp, --seed, --threads).
 void validateOverrides(const RunOverrides& o);
 
-PathSettings pathSettings(const LoadedScene& s);
 int effectiveSpp(const LoadedScene& s, const RunOverrides& o);
 uint64_t effectiveSeed(const LoadedScene& s, const RunOverrides& o);
 

@@ -41,6 +41,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -240,6 +241,10 @@ int main(int argc, char** argv) {
             repeats = bench::intArg(a, bench::valueOf(argc, argv, i));
         else if (a == "--spp")
             spps = bench::intListArg(a, bench::valueOf(argc, argv, i));
+        if (a == "--spp" &&
+            std::adjacent_find(spps.begin(), spps.end(), std::not_equal_to<>()) == spps.end())
+            bench::badArgument(
+                a, "needs at least two different spp (the error's power law is fitted)");
         else
             bench::badArgument(
                 a, "unknown option (see the usage at the top of bench_equal_error.cpp)");

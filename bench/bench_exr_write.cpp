@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
         else if (a == "--bin-nm")
             bin_nm = bench::positiveArg(a, value());
         else if (a == "--spp")
-            spp = bench::intArg(a, value());
+            spp = bench::intArg(a, value(), 0);
         else if (a == "--threads")
             threads = bench::intArg(a, value(), 0);
         else if (a == "--dir")
@@ -194,10 +194,28 @@ int main(int argc, char** argv) {
             verify = true;
         else if (a == "--input")
             input = value();
-        else {
-            std::fprintf(stderr, "unknown argument %s\n", a.c_str());
-            return 2;
-        }
+        else
+            bench::badArgument(a,
+                               "unknown option (see the usage at the top of bench_exr_write.cpp)");
+    }
+    // Every list checked before the image is made and anything written.
+    const std::vector<int> zip_level_list = bench::intListArg("--zip-levels", zip_levels, 1);
+    for (int level : zip_level_list)
+        if (level > 9) bench::badArgument("--zip-levels", "zlib levels are 1 .. 9");
+    const std::vector<int> tile_list = bench::intListArg("--tile", tiles, 0);
+    const std::pair<const char*, ExrCompression> all[] = {{"none", ExrCompression::None},
+                                                          {"rle", ExrCompression::Rle},
+                                                          {"zips", ExrCompression::Zips},
+                                                          {"zip", ExrCompression::Zip},
+                                                          {"piz", ExrCompression::Piz}};
+    std::vector<std::pair<std::string, ExrCompression>> compressions;
+    for (const std::string& name : split(only)) {
+        const auto known = std::find_if(std::begin(all), std::end(all),
+                                        [&](const auto& entry) { return name == entry.first; });
+        if (known == std::end(all))
+            bench::badArgument(
+                "--only", "unknown compression '" + name + "' (known: none, rle, zips, zip, piz)");
+        compressions.push_back({name, known->second});
     }
     const int workers =
         threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
@@ -220,27 +238,16 @@ int main(int argc, char** argv) {
                 "cpu s", "MB", "MB/s", "peak MB", verify ? "bit-exact" : "");
 
     const fs::path path = fs::path(dir) / "bench_exr_write.exr";
-    const std::pair<const char*, ExrCompression> all[] = {{"none", ExrCompression::None},
-                                                          {"rle", ExrCompression::Rle},
-                                                          {"zips", ExrCompression::Zips},
-                                                          {"zip", ExrCompression::Zip},
-                                                          {"piz", ExrCompression::Piz}};
-    for (const std::string& name : split(only)) {
-        const ExrCompression* c = nullptr;
-        for (const auto& [n, v] : all)
-            if (name == n) c = &v;
-        if (!c) {
-            std::fprintf(stderr, "unknown compression %s\n", name.c_str());
-            return 2;
-        }
+    for (const auto& [name, compression] : compressions) {
+        const ExrCompression* c = &compression;
         const bool zip = *c == ExrCompression::Zip || *c == ExrCompression::Zips;
-        for (const std::string& level : zip ? split(zip_levels) : std::vector<std::string>{"-"})
-            for (const std::string& tile : split(tiles)) {
+        for (const int level : zip ? zip_level_list : std::vector<int>{0})
+            for (const int tile : tile_list) {
                 SpectralExrWriteOptions o;
                 o.compression = *c;
-                o.zip_level = zip ? bench::intArg("--zip-levels", level) : 1;
+                o.zip_level = zip ? level : 1;
                 o.threads = threads;
-                o.tile_size = bench::intArg("--tile", tile, 0);
+                o.tile_size = tile;
                 const auto start = Clock::now();
                 const double cpu0 = bench::processCpu_s();
                 writeSpectralExr(path.string(), img, o);
@@ -262,9 +269,11 @@ int main(int argc, char** argv) {
                     }
                     exact = same ? "yes" : "NO";
                 }
+                char level_text[16] = "-", layout[16] = "scan";
+                if (zip) std::snprintf(level_text, sizeof level_text, "%d", level);
+                if (tile > 0) std::snprintf(layout, sizeof layout, "t%d", tile);
                 std::printf("%-6s %-5s %-6s %9.2f %9.2f %9.0f %9.0f %9.0f %s\n", name.c_str(),
-                            level.c_str(), o.tile_size > 0 ? ("t" + tile).c_str() : "scan", s, cpu,
-                            MB, raw_MB / s, peak_MB, exact.c_str());
+                            level_text, layout, s, cpu, MB, raw_MB / s, peak_MB, exact.c_str());
                 std::fflush(stdout);
                 fs::remove(path);
             }

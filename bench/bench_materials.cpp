@@ -67,10 +67,10 @@ int main(int argc, char** argv) {
             threads = bench::intArg(a, bench::valueOf(argc, argv, i), 0);
         else if (a == "--repeat")
             repeat = bench::intArg(a, bench::valueOf(argc, argv, i));
-        else if (a == "--diffuse" && i + 1 < argc)
-            diffuse_path = argv[++i];
-        else if (a == "--variant" && i + 1 < argc)
-            variant_path = argv[++i];
+        else if (a == "--diffuse")
+            diffuse_path = bench::valueOf(argc, argv, i);
+        else if (a == "--variant")
+            variant_path = bench::valueOf(argc, argv, i);
         else {
             std::fprintf(stderr,
                          "usage: bench_materials [--spp N] [--threads N] [--repeat N] "

@@ -75,10 +75,8 @@ int main(int argc, char** argv) {
     const PerspectiveCamera camera(c.from, c.to, c.up, c.fov_deg, c.width, c.height);
     const SpectralEstimator estimator(s.spectral.min_nm, s.spectral.max_nm,
                                       s.outputs.spectral_bin_nm);
-    PathSettings path_settings;
-    path_settings.max_depth = s.max_depth;
-    path_settings.sampler = sampler;
-    path_settings.behind_diffuse = s.behind_diffuse;  // render.light_sampling
+    PathSettings path_settings = pathSettings(s);
+    path_settings.sampler = sampler;  // --sampler, sobol by default whatever the scene says
     const int all_threads = threads > 0 ? threads : tbb::info::default_concurrency();
 
     if (variance_renders > 0) {

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
         else if (a == "--size")
             size = bench::intArg(a, bench::valueOf(argc, argv, i));
         else if (a == "--noise-size")
-            noise_size = bench::intArg(a, bench::valueOf(argc, argv, i));
+            noise_size = bench::intArg(a, bench::valueOf(argc, argv, i), 0);
         else
             bench::badArgument(
                 a, "unknown option (bench_textures [--size N] [--noise-size N] [--keep])");

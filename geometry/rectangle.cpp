@@ -26,8 +26,8 @@
 // - Behind a diffuse bounce the path's other dimensions decide the noise, and the cheaper sample
 //   wins where the light is small. The Cornell box camera (16 spp), interleaved runs: solid angle
 //   at every vertex is 7% less efficient than the old rule (area at every vertex where
-//   R / h < 0.25); the rule here (solid angle for the camera's and sensors' own vertices, area
-//   behind a diffuse bounce where R / h < 0.5) is as efficient as the old one (variance +2.3%,
+//   R / h < 0.25); the rule of 11219fa (solid angle for the camera's and sensors' own vertices,
+//   area behind a diffuse bounce where R / h < 0.5) is as efficient as the old one (variance +2.3%,
 //   CPU time -2.3%: 1.039 against 1.064 s, minima of 4 runs each), and so is it on the box's
 //   floor and wall sensors, while the black-room sensors above gain 11x.
 // - Up to R / h = 1, area behind the bounce was no better on the Cornell box, and a 2 x 2 m panel
@@ -37,8 +37,8 @@
 // - The path tracer samples in solid angle also one diffuse bounce in (the first vertex a
 //   sensor's ray finds; PathSettings::behind_diffuse_bounces = 2): sensors facing a lit floor
 //   (bench/scenes/sensors_over_lit_floor.json, R / h = 0.35 at the floor) see the light through
-//   that one bounce alone, and get 1.46x the efficiency; the Cornell box sensors 0.97-0.99x and
-//   its camera 0.98-1.01x. Solid angle at every vertex: the same 1.47x on the floor sensors,
+//   that one bounce alone, and get 1.39-1.47x the efficiency; the Cornell box sensors
+//   0.97-0.985x and its camera 0.98-1.01x. Solid angle at every vertex: the same 1.47x on the floor sensors,
 //   0.86x on the Cornell box sensors.
 #include <cmath>
 #include <memory>

@@ -605,6 +605,14 @@ bool pbrt_strict_default = false;
 void setPbrtStrictByDefault(bool strict) { pbrt_strict_default = strict; }
 bool pbrtStrictByDefault() { return pbrt_strict_default; }
 
+PathSettings pathSettings(const LoadedScene& s) {
+    PathSettings p;
+    p.max_depth = s.max_depth;
+    p.sampler = s.sampler;
+    p.behind_diffuse = s.behind_diffuse;
+    return p;
+}
+
 LoadedScene loadScene(const std::string& path, const LoadOptions& options) {
     if (isPbrtScenePath(path)) {
         PbrtImportOptions pbrt;

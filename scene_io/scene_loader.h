@@ -12,6 +12,7 @@
 
 #include "scene_io/scene_spectra.h"
 #include "transport/camera.h"
+#include "transport/path_tracer.h"
 #include "transport/sampler.h"
 #include "transport/scene.h"
 #include "transport/sensor.h"
@@ -81,6 +82,9 @@ struct LoadOptions {
 // A path ending in .pbrt is a pbrt-v4 scene, converted by importPbrtFile (pbrt_scene.h) and
 // loaded from that JSON; errors then name the pbrt file and line.
 LoadedScene loadScene(const std::string& path, const LoadOptions& options = {});
+// The path tracer's settings as the scene's "render" block gives them (max_depth, sampler,
+// light_sampling), the rest at their defaults: what every run of the scene uses.
+PathSettings pathSettings(const LoadedScene& s);
 // From text (tests); `source` names it in messages and `dir` resolves relative paths.
 LoadedScene loadSceneFromText(const std::string& text, const std::string& source,
                               const std::string& dir, const LoadOptions& options = {});

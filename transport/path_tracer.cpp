@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "spectral/constants.h"
 
@@ -80,7 +81,17 @@ bool sidesAgree(const Vec3& wo_local, const Vec3& wi_local, double wo_dot_ng, do
 PathTracer::PathTracer(const Scene& scene, const PathSettings& settings)
     : scene_(scene),
       settings_(settings),
-      sensor_white_(constantTexture(1.0, scene.spectral().min_nm, scene.spectral().max_nm)) {}
+      sensor_white_(constantTexture(1.0, scene.spectral().min_nm, scene.spectral().max_nm)) {
+    // A sensor's own point (no bounce before it) samples in solid angle, as a camera's first
+    // vertex does: the rule below must agree.
+    if (settings_.behind_diffuse_bounces < 1)
+        throw std::logic_error("PathSettings::behind_diffuse_bounces must be at least 1");
+}
+
+LightSampling PathTracer::lightSamplingAt(int diffuse_bounces) const {
+    return diffuse_bounces >= settings_.behind_diffuse_bounces ? settings_.behind_diffuse
+                                                               : LightSampling::SolidAngle;
+}
 
 PathTracer::Vertex PathTracer::makeVertex(const SurfaceHit& hit, const Material* material,
                                           const Vec3& wo_world, double cone_width_m) const {
@@ -225,9 +236,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
 
         cone = cone.after(hit.t);  // where it meets this surface, and where the next ray starts
         const Vertex vertex = makeVertex(hit, m, wo, cone.width_m);
-        const LightSampling how = diffuse_bounces >= settings_.behind_diffuse_bounces
-                                      ? settings_.behind_diffuse
-                                      : LightSampling::SolidAngle;
+        const LightSampling how = lightSamplingAt(diffuse_bounces);
         BsdfSample bs;
         double u_rr;
         if (m->passesShadowRays()) {
@@ -328,16 +337,15 @@ SampledSpectrum PathTracer::irradiance(const Vec3& p, const Vec3& n, SampledWave
     v.material = &sensor_white_;
     v.at.p = p;
     v.wo = Vec3(0, 0, 1);
-    // The sensor's own point samples lights in solid angle; the vertices its cosine-distributed
-    // rays find are behind one diffuse bounce (the virtual white's).
-    SampledSpectrum lo =
-        directLight(v, nullptr, wl, sampler, skip_delta_direct, LightSampling::SolidAngle);
+    // The sensor's own point has no bounce before it; the vertices its cosine-distributed rays
+    // find are behind one diffuse bounce (the virtual white's).
+    const LightSampling how = lightSamplingAt(0);
+    SampledSpectrum lo = directLight(v, nullptr, wl, sampler, skip_delta_direct, how);
     const Sample2D u = sampler.get2D();
     const BsdfSample bs = sensor_white_.sample(v.at, v.wo, wl, 0.0, u.u, u.v);
     if (bs.valid()) {
         const Ray ray = spawnRay(p, n, v.shading.toWorld(bs.wi), INFINITY);
-        lo += trace(ray, bs.weight(), 1, &v, bs.pdf, false, LightSampling::SolidAngle, 1, wl,
-                    sampler);
+        lo += trace(ray, bs.weight(), 1, &v, bs.pdf, false, how, 1, wl, sampler);
     }
     return lo * static_cast<float>(kPi);
 }

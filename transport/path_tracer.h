@@ -43,11 +43,12 @@ struct PathSettings {
     // How camera and sensor samples draw their numbers (sampler.h). The path tracer itself takes
     // whatever Sampler it is given.
     SamplerKind sampler = SamplerKind::Sobol;
-    // How lights are sampled at vertices behind at least behind_diffuse_bounces diffuse bounces
-    // (geometry/shape.h; a sensor's own point counts as one); the others sample in solid angle.
-    // There the path's other dimensions dominate the noise and the cheaper area samples of small
-    // lights win; at the camera's and sensors' own vertices and at the first vertex a sensor's
-    // ray finds, solid angle wins (rectangle.cpp has the measurements). SolidAngle everywhere is
+    // How lights are sampled at vertices behind at least behind_diffuse_bounces (>= 1) diffuse
+    // bounces (geometry/shape.h; a sensor's own point counts as one, so the first vertex a
+    // sensor's ray finds is one bounce in, a camera's second vertex too); the others sample in
+    // solid angle. Two bounces in, the path's other dimensions dominate the noise and the
+    // cheaper area samples of small lights win; before, solid angle wins or ties
+    // (geometry/rectangle.cpp has the measurements). SolidAngle everywhere is
     // render.light_sampling "solid_angle".
     LightSampling behind_diffuse = LightSampling::Economical;
     int behind_diffuse_bounces = 2;
@@ -112,6 +113,8 @@ class PathTracer {
         Vec3 wo;                                  // local
         const SpectrumTexture* medium = nullptr;  // absorbing medium the vertex is in, if any
     };
+    // The light sampling of a vertex behind `diffuse_bounces` diffuse bounces (PathSettings).
+    LightSampling lightSamplingAt(int diffuse_bounces) const;
     // cone_width_m: the ray cone's width at the hit (0: a point), which sets at.uv_width.
     Vertex makeVertex(const SurfaceHit& hit, const Material* material, const Vec3& wo_world,
                       double cone_width_m = 0) const;

@@ -26,8 +26,7 @@ constexpr double kDeg = kPi / 180.0;
 std::vector<SensorResult> measureScene(const std::string& file, const RunContext& ctx) {
     const LoadedScene s = loadScene(std::string(CANDELA_DATA_DIR) + "/scenes/cie171/" + file);
     SensorSettings settings;
-    settings.path.max_depth = s.max_depth;
-    settings.path.sampler = s.sampler;
+    settings.path = pathSettings(s);
     settings.spp = s.spp;
     settings.seed = s.seed;
     settings.threads = ctx.threads;

@@ -494,4 +494,17 @@ TEST_CASE("render.light_sampling: auto and solid_angle agree within their standa
         CHECK(ea != es);  // the setting reaches the renderer
         CHECK(sa < 0.01 * ea);
     }
+    // Where the rule starts: with max_depth 2 only the vertices one bounce in (on the floor and
+    // the wall) sample the panel, in solid angle under either setting, so the two runs are the
+    // same to the bit; with max_depth 3 the vertices two bounces in sample it too, and differ.
+    scene["render"]["spp"] = 64;
+    for (const int depth : {2, 3}) {
+        scene["render"]["max_depth"] = depth;
+        scene["render"]["light_sampling"] = "auto";
+        const json at_auto = measure(dir, scene, "--threads 1");
+        scene["render"]["light_sampling"] = "solid_angle";
+        const json at_solid = measure(dir, scene, "--threads 1");
+        INFO("max_depth " << depth);
+        CHECK((at_auto["sensors"] == at_solid["sensors"]) == (depth == 2));
+    }
 }

@@ -21,10 +21,7 @@ inline MeanLuminance renderMeanLuminance(const LoadedScene& s, int spp, uint64_t
     const PerspectiveCamera camera(c.from, c.to, c.up, c.fov_deg, c.width, c.height);
     const SpectralEstimator estimator(s.spectral.min_nm, s.spectral.max_nm, 10);
     Film film(c.width, c.height, estimator);
-    PathSettings path;
-    path.max_depth = s.max_depth;
-    path.sampler = s.sampler;
-    renderCamera(*s.scene, camera, path, spp, seed, 0, film);
+    renderCamera(*s.scene, camera, pathSettings(s), spp, seed, 0, film);
     double sum = 0, sum2 = 0;
     const int n = c.width * c.height;
     for (int y = 0; y < c.height; ++y)

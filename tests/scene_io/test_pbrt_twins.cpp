@@ -261,12 +261,13 @@ namespace {
 // distinct corners (sorted), its face normals (sorted) and area; or a sphere's centre and radius;
 // with what it reflects and emits at a few wavelengths.
 struct Piece {
-    std::vector<Vec3> corners, normals;  // a sphere: {center, (radius, 0, 0)}, no normals
+    std::vector<Vec3> corners, normals;  // a sphere: {center, (radius, inside, 0)}, no normals
     double area_m2 = 0;
     std::vector<double> albedo, emitted;
 };
 
-constexpr double kProbe_nm[] = {405, 455, 505, 555, 605, 655, 695};
+// 380 and 750 nm: the tile's spectrum is zero outside 400-700 nm in both files.
+constexpr double kProbe_nm[] = {380, 405, 455, 505, 555, 605, 655, 695, 750};
 
 bool lexLess(const Vec3& a, const Vec3& b) {
     if (a.x != b.x) return a.x < b.x;
@@ -307,7 +308,7 @@ std::vector<Piece> pieces(const Scene& scene) {
             p.normals = distinct(normals);
             n = normals.front();
         } else if (e.shape->sphere(&center, &radius, &inside)) {
-            p.corners = {center, Vec3(radius, 0, 0)};
+            p.corners = {center, Vec3(radius, inside ? 1 : 0, 0)};
         }
         for (double nm : kProbe_nm) {
             const SampledWavelengths wl = SampledWavelengths::fixed(nm);
@@ -364,15 +365,16 @@ TEST_CASE("pbrt twin: bench/scenes/cornell_pbrt.pbrt is data/scenes/cornell.json
         CHECK(p.area_m2 == Approx(match->area_m2).epsilon(1e-12));
         for (size_t i = 0; i < p.albedo.size(); ++i)
             CHECK(p.albedo[i] == Approx(match->albedo[i]).epsilon(1e-6));
-        if (p.emitted[3] > 0) {
+        if (p.emitted[4] > 0) {
             ++emitters;
             // The units differ (1700 lm against pbrt's 1-nit D65): the spectra agree in shape.
             for (size_t i = 0; i < p.emitted.size(); ++i)
-                CHECK(p.emitted[i] / p.emitted[3] ==
-                      Approx(match->emitted[i] / match->emitted[3]).epsilon(1e-5));
+                CHECK(p.emitted[i] / p.emitted[4] ==
+                      Approx(match->emitted[i] / match->emitted[4]).epsilon(1e-5));
         } else {
-            CHECK(match->emitted[3] == 0.0);
+            CHECK(match->emitted[4] == 0.0);
         }
     }
     CHECK(emitters == 1);
+    CHECK(pbrt.warnings.empty());  // nothing in the pbrt file was left out
 }

@@ -215,10 +215,11 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
     //   a quadrature of h^2 / r^4 over the panel below);
     //   E_sensor = int rho / pi E_floor(x) cos_s cos_x / d^2 dA = int rho / pi E_floor hs^2 / d^4.
     // Two more estimates see the panel from vertices that are not behind a diffuse bounce, where
-    // both settings sample it in solid angle (R / h = 0.47 there too): an irradiance sensor on the
-    // floor facing up (E = E_floor) and a camera-like ray onto the floor (L = rho E_floor / pi).
-    // If a light hit after the first bounce took its MIS pdf from the wrong vertex's strategy,
-    // these would be biased.
+    // every setting samples it in solid angle (R / h = 0.47 there too): an irradiance sensor on
+    // the floor facing up (E = E_floor) and a camera-like ray onto the floor (L = rho E_floor /
+    // pi). They are the same under all three settings, so they run under the first, where a
+    // light hit after the first bounce that took its MIS pdf from the wrong vertex's strategy,
+    // or a sensor's point sampled like a vertex one bounce in, would bias them.
     const double L_nm = 1.0, rho = 0.5, h = 3.0, hs = 1.2, half = 10.0, a = 1.0;
     const Vec3 sensor(0.4, hs, 0.3);
     auto cornerG = [&](double a, double b) {
@@ -295,7 +296,9 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
         settings.path.max_depth = 16;
         settings.path.behind_diffuse = tried.how;
         settings.path.behind_diffuse_bounces = tried.bounces;
-        const std::vector<SensorResult> results = evaluateSensors(scene, {s, up}, settings);
+        const bool first = j == 0;
+        const std::vector<SensorResult> results = evaluateSensors(
+            scene, first ? std::vector<SensorSpec>{s, up} : std::vector<SensorSpec>{s}, settings);
         const SensorResult& r = results.at(0);
         INFO(tried.name << ": E = " << r.radiometric[0] << " +- " << r.radiometric_stderr[0]
                         << " expected " << expected);
@@ -303,6 +306,7 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
               4 * r.radiometric_stderr[0] + 1e-4 * expected);
         CHECK(r.radiometric_stderr[0] < 0.01 * expected);
         estimates[j++] = r.radiometric[0];
+        if (!first) continue;
         const SensorResult& r_up = results.at(1);
         INFO("on the floor: E = " << r_up.radiometric[0] << " +- " << r_up.radiometric_stderr[0]
                                   << " expected " << expected_up);
