@@ -35,8 +35,9 @@ int runMeasure(const MeasureCommand& cmd) {
                                 : run.stop_signal == SIGTERM ? "SIGTERM"
                                 : run.time_limited          ? "time limit"
                                                             : "";
-    std::cout << partialSensorsJson(run.sensors, effectiveSpp(scene, cmd.run), run.pass,
-                                    run.passes, stopped)
+    const int spp = effectiveSpp(scene, cmd.run);
+    std::cout << partialSensorsJson(run.sensors, spp, run.pass, run.passes, stopped,
+                                    filmMetadata(scene, cmd.run, spp))
                      .dump(1)
               << "\n";
     return run.stop_signal ? exitCodeForSignal(run.stop_signal) : 0;

@@ -151,7 +151,10 @@ int runRender(const RenderCommand& cmd) {
             written.push_back(scene.outputs.falsecolor);
     if (!sensors.empty() && !scene.outputs.sensors.empty()) {
         writeText(scene.outputs.sensors,
-                  partialSensorsJson(sensors, spp, run.pass, run.passes, stopped).dump(1) + "\n");
+                  partialSensorsJson(sensors, spp, run.pass, run.passes, stopped,
+                                     filmMetadata(scene, cmd.run, spp))
+                          .dump(1) +
+                      "\n");
         written.push_back(scene.outputs.sensors);
     }
     for (const auto& [path, png] : luxmaps) writePng(path, png), written.push_back(path);

@@ -95,12 +95,19 @@ void addProgressiveOptions(CLI::App* sub, ProgressiveOptions& o) {
 }
 
 nlohmann::json partialSensorsJson(const std::vector<SensorResult>& results, int spp, int pass,
-                                  int passes, const std::string& stopped) {
+                                  int passes, const std::string& stopped,
+                                  const FilmMetadata& meta) {
     nlohmann::json j = sensorsToJson(results, PassPlan{passes}.samplesAfter(spp, pass));
     if (!stopped.empty()) {
         j["spp_requested"] = spp;
         j["stopped_early"] = stopped;
     }
+    j["run"] = {{"seed", meta.seed},
+                {"sampler", meta.sampler},
+                {"light_sampling", meta.light_sampling},
+                {"max_depth", meta.max_depth},
+                {"wavelengths_per_sample", meta.wavelengths_per_sample},
+                {"wavelength_range_nm", {meta.min_nm, meta.max_nm}}};
     return j;
 }
 

@@ -55,9 +55,11 @@ ProgressiveResult runProgressive(const LoadedScene& scene, const RunOverrides& r
 void addProgressiveOptions(CLI::App* sub, ProgressiveOptions& options);
 
 // The sensor JSON (SPEC.md section 5) of a run that reached `pass` of `passes`: "spp" is the
-// samples reached; an early stop adds "spp_requested" and "stopped_early" (the reason).
+// samples reached; an early stop adds "spp_requested" and "stopped_early" (the reason). "run"
+// (a Candela extension) records what else decides the numbers, as the EXR header does: seed,
+// sampler, light sampling, maximum depth, wavelengths per sample and range.
 nlohmann::json partialSensorsJson(const std::vector<SensorResult>& results, int spp, int pass,
-                                  int passes, const std::string& stopped);
+                                  int passes, const std::string& stopped, const FilmMetadata& meta);
 
 // The process's start, for --time-limit (set by runCandela; the limit counts from there).
 void markProcessStart();

@@ -508,3 +508,26 @@ TEST_CASE("render.light_sampling: auto and solid_angle agree within their standa
         CHECK((at_auto["sensors"] == at_solid["sensors"]) == (depth == 2));
     }
 }
+
+TEST_CASE("the sensor JSON records the run: seed, sampler, light sampling, depth, wavelengths",
+          "[io]") {
+    TempDir dir;
+    json scene = tinyScene();
+    scene["render"]["sampler"] = "independent";
+    scene["render"]["light_sampling"] = "solid_angle";
+    const json j = measure(dir, scene, "--seed 9 --spp 2");
+    REQUIRE(j.contains("run"));
+    const json& run = j["run"];
+    CHECK(run["seed"] == 9);
+    CHECK(run["sampler"] == "independent");
+    CHECK(run["light_sampling"] == "solid_angle");
+    CHECK(run["max_depth"] == 4);
+    CHECK(run["wavelengths_per_sample"] == 4);
+    CHECK(numbers(run["wavelength_range_nm"]) == std::vector<double>{360, 830});
+    // render writes the same record into outputs.sensors.
+    writeScene(dir, scene, "scene.json");
+    REQUIRE(cli("render scene.json --seed 9 --spp 2 --quiet", dir).exit_code == 0);
+    std::ifstream in(dir.work / "tiny.sensors.json");
+    const json written = json::parse(in);
+    CHECK(written["run"] == run);
+}
