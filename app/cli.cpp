@@ -48,6 +48,7 @@ int runCandela(int argc, char** argv) {
     CLI::App app{
         "candela: spectral radiometry simulator (watts and lumens, every value with its unit)"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("candela ") + CANDELA_VERSION);
 
     // Sub-commands, in the order `candela --help` lists them.
     std::vector<std::pair<CLI::App*, CommandRunner>> commands;
@@ -74,6 +75,8 @@ int runCandela(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         std::cerr << "candela: " << e.what() << "\n";

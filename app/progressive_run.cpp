@@ -102,7 +102,8 @@ nlohmann::json partialSensorsJson(const std::vector<SensorResult>& results, int 
         j["spp_requested"] = spp;
         j["stopped_early"] = stopped;
     }
-    j["run"] = {{"seed", meta.seed},
+    j["run"] = {{"candela_version", CANDELA_VERSION},
+                {"seed", meta.seed},
                 {"sampler", meta.sampler},
                 {"light_sampling", meta.light_sampling},
                 {"max_depth", meta.max_depth},

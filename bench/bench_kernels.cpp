@@ -6,17 +6,20 @@
 //
 //   build/bench/bench_kernels [--calls N] [--repeat N]
 //
-// The kernels run back to back on warm caches, so the figures are lower bounds of their cost
-// inside a path, where they share the caches with Embree and each other.
+// The kernels run back to back on warm caches: inside a path, where they share the caches with
+// Embree and each other, they cost at least as much. The Embree rows trace rays from random points
+// of the box (about 7% inside the block or the sphere), not a path's rays: they are 10-35% above
+// bench_render's replay average of all a render's rays.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "bench_args.h"
+#include "geometry/embree_scene.h"
 #include "geometry/sampling.h"
+#include "geometry/spherical_rectangle.h"
 #include "scene_io/scene_loader.h"
 #include "transport/camera_wavelengths.h"
 #include "transport/light.h"
@@ -29,8 +32,10 @@ namespace {
 
 volatile double g_sink = 0;  // keeps the optimiser from dropping the kernels' results
 
-// ns per call of `body(i)` for i in [0, n), the fastest of `repeat` rounds.
-double nsPerCall(int n, int repeat, const std::function<double(int)>& body) {
+// ns per call of `body(i)` for i in [0, n), the fastest of `repeat` rounds. Every kernel's whole
+// result goes into the sum, so the optimiser cannot drop part of the work.
+template <class Body>
+double nsPerCall(int n, int repeat, const Body& body) {
     double best = 1e300;
     for (int r = 0; r < repeat; ++r) {
         double sum = 0;
@@ -75,6 +80,7 @@ int main(int argc, char** argv) {
     Rng rng(7, 0, 0);
     auto u = [&] { return rng.uniform(); };
     std::vector<Vec3> points(calls), dirs(calls);
+    std::vector<int> next(calls);
     std::vector<Sample2D> us(calls);
     std::vector<SampledWavelengths> wls;
     wls.reserve(calls);
@@ -84,6 +90,7 @@ int main(int argc, char** argv) {
         const Vec3 d = sampleUniformSphere(u(), u());
         dirs[i] = d;
         us[i] = {u(), u()};
+        next[i] = (i + 1) % calls;
         Sampler sampler = wavelengths.sampler(i / 16, i % 16);
         wls.push_back(wavelengths.draw(sampler));
     }
@@ -96,67 +103,100 @@ int main(int argc, char** argv) {
     };
     std::vector<Row> rows;
     const Shape& panel = light->shape();
-    rows.push_back(
-        {"rectangle light, solid angle (spherical rectangle)", nsPerCall(calls, repeat, [&](int i) {
-             return panel.sampleSolidAngle(points[i], us[i].u, us[i].v, LightSampling::SolidAngle)
-                 .pdf;
-         })});
-    rows.push_back({"rectangle light, area sample converted to solid angle",
-                    nsPerCall(calls, repeat, [&](int i) {
-                        return panel.Shape::sampleSolidAngle(points[i], us[i].u, us[i].v).pdf;
-                    })});
-    rows.push_back(
-        {"AreaLight::sample (solid angle, with its emitted radiance)",
-         nsPerCall(calls, repeat, [&](int i) {
-             return light->sample(points[i], z, wls[i], us[i].u, us[i].v, LightSampling::SolidAngle)
-                 .pdf;
-         })});
-    rows.push_back({"cosine-weighted hemisphere direction", nsPerCall(calls, repeat, [&](int i) {
-                        return sampleCosineHemisphere(us[i].u, us[i].v).z;
-                    })});
-    rows.push_back({"shading frame from a normal", nsPerCall(calls, repeat, [&](int i) {
-                        return Frame::fromNormal(dirs[i]).toLocal(dirs[(i + 1) % calls]).z;
-                    })});
-    rows.push_back({"diffuse eval (4 wavelengths)", nsPerCall(calls, repeat, [&](int i) {
-                        const Vec3 wi(dirs[i].x, dirs[i].y, std::abs(dirs[i].z));
-                        return white->eval(at, z, wi, wls[i])[0];
-                    })});
-    rows.push_back({"diffuse sample (4 wavelengths)", nsPerCall(calls, repeat, [&](int i) {
-                        return white->sample(at, z, wls[i], 0.5, us[i].u, us[i].v).pdf;
-                    })});
-    rows.push_back(
-        {"sampler: construct, wavelength, 16 dimensions", nsPerCall(calls, repeat, [&](int i) {
-             Sampler sampler = wavelengths.sampler(i / 16, i % 16);
-             double sum = sampler.wavelengthU();
-             for (int d = 0; d < 8; ++d) sum += sampler.get2D().u;
-             return sum;
-         })});
-    rows.push_back({"camera wavelengths drawn (4 lanes)", nsPerCall(calls, repeat, [&](int i) {
-                        Sampler sampler = wavelengths.sampler(i / 16, i % 16);
-                        return wavelengths.draw(sampler).lambda_nm(0);
-                    })});
+    auto add = [&](const char* what, int n, auto body) {
+        rows.push_back({what, nsPerCall(n, repeat, body)});
+    };
+    add("rectangle light, solid angle (spherical rectangle)", calls, [&](int i) {
+        return panel.sampleSolidAngle(points[i], us[i].u, us[i].v, LightSampling::SolidAngle).pdf;
+    });
+    // The spherical rectangle's two halves, built as Rectangle::sampleSolidAngle builds it.
+    const Vec3 corner = panel.sampleArea(0, 0).point;
+    const Vec3 edge_u = panel.sampleArea(1, 0).point - corner,
+               edge_v = panel.sampleArea(0, 1).point - corner;
+    const double len_u = length(edge_u), len_v = length(edge_v);
+    add("  of which: the spherical rectangle's constructor (Omega)", calls, [&](int i) {
+        return SphericalRectangle(points[i], corner, edge_u / len_u, len_u, edge_v / len_v, len_v)
+            .solidAngle_sr();
+    });
+    std::vector<SphericalRectangle> spherical;
+    spherical.reserve(calls);
+    for (int i = 0; i < calls; ++i)
+        spherical.emplace_back(points[i], corner, edge_u / len_u, len_u, edge_v / len_v, len_v);
+    add("  of which: its sample", calls, [&](int i) {
+        double s = 0, t = 0;
+        spherical[i].sample(us[i].u, us[i].v, &s, &t);
+        return s + t;
+    });
+    add("rectangle light, area sample converted to solid angle", calls,
+        [&](int i) { return panel.Shape::sampleSolidAngle(points[i], us[i].u, us[i].v).pdf; });
+    add("AreaLight::sample in solid angle, with its emitted radiance", calls, [&](int i) {
+        const LightSample ls =
+            light->sample(points[i], z, wls[i], us[i].u, us[i].v, LightSampling::SolidAngle);
+        return ls.pdf + ls.radiance[0];
+    });
+    // Points where LightSampling::Economical samples the panel by area (R / h < 0.5).
+    std::vector<int> far_points;
+    for (int i = 0; i < calls; ++i)
+        if (points[i].y < 1.2) far_points.push_back(i);
+    add("AreaLight::sample by area (Economical, points with R / h < 0.5)",
+        static_cast<int>(far_points.size()), [&](int k) {
+            const int i = far_points[k];
+            const LightSample ls =
+                light->sample(points[i], z, wls[i], us[i].u, us[i].v, LightSampling::Economical);
+            return ls.pdf + ls.radiance[0];
+        });
+    add("cosine-weighted hemisphere direction", calls, [&](int i) {
+        const Vec3 w = sampleCosineHemisphere(us[i].u, us[i].v);
+        return w.x + w.y + w.z;
+    });
+    add("shading frame from a normal, one direction into it", calls, [&](int i) {
+        const Vec3 w = Frame::fromNormal(dirs[i]).toLocal(dirs[next[i]]);
+        return w.x + w.y + w.z;
+    });
+    add("diffuse eval (4 wavelengths)", calls, [&](int i) {
+        const Vec3 wi(dirs[i].x, dirs[i].y, std::abs(dirs[i].z));
+        return white->eval(at, z, wi, wls[i])[0];
+    });
+    add("diffuse sample (4 wavelengths)", calls,
+        [&](int i) { return white->sample(at, z, wls[i], 0.5, us[i].u, us[i].v).pdf; });
+    add("sampler: constructed, its wavelength coordinate, 16 dimensions", calls, [&](int i) {
+        Sampler sampler = wavelengths.sampler(i / 16, i % 16);
+        double sum = sampler.wavelengthU();
+        for (int d = 0; d < 8; ++d) {
+            const Sample2D s2 = sampler.get2D();
+            sum += s2.u + s2.v;
+        }
+        return sum;
+    });
+    add("camera wavelengths drawn (4 lanes, with the sampler constructed)", calls, [&](int i) {
+        Sampler sampler = wavelengths.sampler(i / 16, i % 16);
+        return wavelengths.draw(sampler).lambda_nm(0);
+    });
+    std::vector<Ray> closest(calls), shadow(calls);
+    for (int i = 0; i < calls; ++i) {
+        closest[i].origin = points[i];
+        closest[i].direction = dirs[i];
+        // To an area sample of the light, stopping short of it as the path tracer's rays do.
+        const Vec3 target = panel.sampleArea(us[i].u, us[i].v).point;
+        const Vec3 d = target - points[i];
+        const double len = length(d);
+        shadow[i].origin = points[i];
+        shadow[i].direction = d / len;
+        shadow[i].t_max = len * (1 - 1e-5) -
+                          (kRayOffsetRelative * maxAbsComponent(target) + kRayOffsetAbsolute_m);
+    }
     SurfaceHit hit;
-    rows.push_back({"Embree closest hit, with Candela's double refinement",
-                    nsPerCall(calls, repeat, [&](int i) {
-                        Ray r;
-                        r.origin = points[i];
-                        r.direction = dirs[i];
-                        return scene.embree().intersect(r, &hit) ? hit.t : 0.0;
-                    })});
-    rows.push_back({"Embree shadow ray to the light", nsPerCall(calls, repeat, [&](int i) {
-                        const ShapeSample ss = panel.sampleArea(us[i].u, us[i].v);
-                        Ray r;
-                        r.origin = points[i];
-                        const Vec3 d = ss.point - points[i];
-                        const double len = length(d);
-                        r.direction = d / len;
-                        r.t_max = len * (1 - 1e-5);
-                        return scene.embree().occluded(r) ? 1.0 : 0.0;
-                    })});
-    std::printf("%d calls each, fastest of %d rounds, one thread\n", calls, repeat);
+    add("Embree closest hit, with Candela's double refinement", calls,
+        [&](int i) { return scene.embree().intersect(closest[i], &hit) ? hit.t : 0.0; });
+    add("Embree shadow ray to the light", calls,
+        [&](int i) { return scene.embree().occluded(shadow[i]) ? 1.0 : 0.0; });
+    std::printf(
+        "%d calls each (the Economical row: the %zu points below y = 1.2), fastest of %d "
+        "rounds, one thread\n",
+        calls, far_points.size(), repeat);
     for (const Row& r : rows) std::printf("%8.1f ns  %s\n", r.ns, r.what);
     std::printf(
         "For 0.6 of the Embree-only ray rate, all the rest of a path may cost at most 2/3 of "
-        "Embree's time per ray (closest and shadow rays, about 1.6 per vertex on this box).\n");
+        "Embree's time per ray: bench_render's replay averages the rays of a render.\n");
     return 0;
 }

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "cli_harness.h"
+#include "picture_io/spectral_exr.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -195,8 +196,8 @@ TEST_CASE("measure is deterministic for one --seed, and the seed matters", "[io]
     REQUIRE(other.exit_code == 0);
     CHECK(a.out == b.out);
     // The seed matters (else the check above proves nothing): the floor sees the dome and the
-    // sphere through path tracing.
-    CHECK(a.out != other.out);
+    // sphere through path tracing. The results, not the "run" record, which names the seed.
+    CHECK(json::parse(a.out)["sensors"] != json::parse(other.out)["sensors"]);
     CHECK(json::parse(a.out)["spp"] == 8);
 }
 
@@ -258,10 +259,17 @@ TEST_CASE("render and measure give the same bytes with 1, 2 and 7 threads over m
     // render's sensor file is the document measure prints.
     CHECK(one.sensors == one.measured);
     // The seed reaches every output, else equal bytes above would prove nothing.
+    // The pixels and results, not the header's and the "run" record's seed.
     const Outputs other = run("--seed 4 --threads 2");
-    CHECK(other.exr != one.exr);
+    auto luminance = [&](const std::string& bytes) {
+        writeText(dir.work / "seed.exr", bytes);
+        const candela::ExrPlanes planes = candela::readExrPlanes((dir.work / "seed.exr").string());
+        REQUIRE(planes.find("luminance") != nullptr);
+        return planes.find("luminance")->values;
+    };
+    CHECK(luminance(other.exr) != luminance(one.exr));
     CHECK(other.png != one.png);
-    CHECK(other.sensors != one.sensors);
+    CHECK(json::parse(other.sensors)["sensors"] != json::parse(one.sensors)["sensors"]);
 }
 
 // ---- bad input ------------------------------------------------------------------------------
@@ -515,6 +523,8 @@ TEST_CASE("the sensor JSON records the run: seed, sampler, light sampling, depth
     json scene = tinyScene();
     scene["render"]["sampler"] = "independent";
     scene["render"]["light_sampling"] = "solid_angle";
+    scene["spectral"]["min_nm"] = 380;
+    scene["spectral"]["wavelengths_per_sample"] = 2;
     const json j = measure(dir, scene, "--seed 9 --spp 2");
     REQUIRE(j.contains("run"));
     const json& run = j["run"];
@@ -522,8 +532,12 @@ TEST_CASE("the sensor JSON records the run: seed, sampler, light sampling, depth
     CHECK(run["sampler"] == "independent");
     CHECK(run["light_sampling"] == "solid_angle");
     CHECK(run["max_depth"] == 4);
-    CHECK(run["wavelengths_per_sample"] == 4);
-    CHECK(numbers(run["wavelength_range_nm"]) == std::vector<double>{360, 830});
+    CHECK(run["wavelengths_per_sample"] == 2);
+    CHECK(numbers(run["wavelength_range_nm"]) == std::vector<double>{380, 830});
+    const Run version = cli("--version", dir);
+    REQUIRE(run["candela_version"].is_string());
+    CHECK_THAT(version.out, Contains(run["candela_version"].get<std::string>()));
+    CHECK(!run["candela_version"].get<std::string>().empty());
     // render writes the same record into outputs.sensors.
     writeScene(dir, scene, "scene.json");
     REQUIRE(cli("render scene.json --seed 9 --spp 2 --quiet", dir).exit_code == 0);

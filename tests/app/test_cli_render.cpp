@@ -666,3 +666,12 @@ TEST_CASE("render.light_sampling names the strategy in the EXR header", "[io]") 
     CHECK(readExrPlanes((dir.work / "tiny.exr").string()).attributes.at("lightSampling") ==
           "solid_angle");
 }
+
+TEST_CASE("candela --version prints the version and exits 0", "[io]") {
+    TempDir dir;
+    const Run r = cli("--version", dir);
+    CHECK(r.exit_code == 0);
+    CHECK(std::regex_search(r.out, std::regex(R"(^candela \d+\.\d+\.\d+)")));
+    // A command is still required without it.
+    CHECK(cli("", dir).exit_code == 2);
+}
