@@ -53,8 +53,12 @@ std::map<std::string, std::string> runIdentity(const LoadedScene& s, const RunOv
     id["spp"] = std::to_string(spp);
     id["seed"] = std::to_string(effectiveSeed(s, run));
     id["sampler"] = s.sampler == SamplerKind::Sobol ? "sobol" : "independent";
-    id["light_sampling"] = std::string(lightSamplingName(s.behind_diffuse)) + ", from bounce " +
-                           std::to_string(pathSettings(s).behind_diffuse_bounces);
+    // "auto" names the bounce its area samples start at, so a change of that rule refuses too.
+    id["light_sampling"] = s.behind_diffuse == LightSampling::SolidAngle
+                               ? std::string(lightSamplingName(s.behind_diffuse))
+                               : std::string(lightSamplingName(s.behind_diffuse)) +
+                                     ", area from bounce " +
+                                     std::to_string(pathSettings(s).behind_diffuse_bounces);
     id["max_depth"] = std::to_string(s.max_depth);
     id["wavelengths_per_sample"] = std::to_string(s.spectral.wavelengths_per_sample);
     id["wavelength_range_nm"] = number(s.spectral.min_nm) + "-" + number(s.spectral.max_nm);

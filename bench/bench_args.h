@@ -49,8 +49,7 @@ inline double positiveArg(const std::string& option, const std::string& value) {
     errno = 0;
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
-    if (!plainNumber(value) || *end != '\0' || errno == ERANGE || !(v > 0) ||
-        v == std::numeric_limits<double>::infinity())
+    if (!plainNumber(value) || *end != '\0' || errno == ERANGE || !(v > 0))
         badArgument(option, "'" + value + "' is not a positive number");
     return v;
 }

@@ -241,14 +241,13 @@ int main(int argc, char** argv) {
             repeats = bench::intArg(a, bench::valueOf(argc, argv, i));
         else if (a == "--spp")
             spps = bench::intListArg(a, bench::valueOf(argc, argv, i));
-        if (a == "--spp" &&
-            std::adjacent_find(spps.begin(), spps.end(), std::not_equal_to<>()) == spps.end())
-            bench::badArgument(
-                a, "needs at least two different spp (the error's power law is fitted)");
         else
             bench::badArgument(
                 a, "unknown option (see the usage at the top of bench_equal_error.cpp)");
     }
+    if (std::adjacent_find(spps.begin(), spps.end(), std::not_equal_to<>()) == spps.end())
+        bench::badArgument("--spp",
+                           "needs at least two different spp (the error's power law is fitted)");
     const LoadedScene s = loadScene(CANDELA_DATA_DIR "/scenes/cornell.json");
     const std::string stem = argv[0];
 

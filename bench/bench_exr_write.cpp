@@ -209,6 +209,8 @@ int main(int argc, char** argv) {
                                                           {"zip", ExrCompression::Zip},
                                                           {"piz", ExrCompression::Piz}};
     std::vector<std::pair<std::string, ExrCompression>> compressions;
+    if (only.empty() || only.back() == ',')
+        bench::badArgument("--only", "'" + only + "' is not a list of compressions");
     for (const std::string& name : split(only)) {
         const auto known = std::find_if(std::begin(all), std::end(all),
                                         [&](const auto& entry) { return name == entry.first; });
@@ -239,12 +241,11 @@ int main(int argc, char** argv) {
 
     const fs::path path = fs::path(dir) / "bench_exr_write.exr";
     for (const auto& [name, compression] : compressions) {
-        const ExrCompression* c = &compression;
-        const bool zip = *c == ExrCompression::Zip || *c == ExrCompression::Zips;
+        const bool zip = compression == ExrCompression::Zip || compression == ExrCompression::Zips;
         for (const int level : zip ? zip_level_list : std::vector<int>{0})
             for (const int tile : tile_list) {
                 SpectralExrWriteOptions o;
-                o.compression = *c;
+                o.compression = compression;
                 o.zip_level = zip ? level : 1;
                 o.threads = threads;
                 o.tile_size = tile;

@@ -11,12 +11,12 @@
 // of the box (about 7% inside the block or the sphere), not a path's rays: they are 10-35% above
 // bench_render's replay average of all a render's rays.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "bench_args.h"
+#include "bench_clock.h"
 #include "geometry/embree_scene.h"
 #include "geometry/sampling.h"
 #include "geometry/spherical_rectangle.h"
@@ -26,7 +26,6 @@
 #include "transport/rng.h"
 
 using namespace candela;
-using Clock = std::chrono::steady_clock;
 
 namespace {
 
@@ -39,9 +38,9 @@ double nsPerCall(int n, int repeat, const Body& body) {
     double best = 1e300;
     for (int r = 0; r < repeat; ++r) {
         double sum = 0;
-        const auto t0 = Clock::now();
+        const double t0 = bench::threadCpu_s();
         for (int i = 0; i < n; ++i) sum += body(i);
-        const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+        const double s = bench::threadCpu_s() - t0;
         g_sink = g_sink + sum;
         best = std::min(best, s);
     }
@@ -127,17 +126,23 @@ int main(int argc, char** argv) {
         spherical[i].sample(us[i].u, us[i].v, &s, &t);
         return s + t;
     });
-    add("rectangle light, area sample converted to solid angle", calls,
-        [&](int i) { return panel.Shape::sampleSolidAngle(points[i], us[i].u, us[i].v).pdf; });
+    add("rectangle light, area sample converted to solid angle", calls, [&](int i) {
+        return panel.Shape::sampleSolidAngle(points[i], us[i].u, us[i].v, LightSampling::Economical)
+            .pdf;
+    });
     add("AreaLight::sample in solid angle, with its emitted radiance", calls, [&](int i) {
         const LightSample ls =
             light->sample(points[i], z, wls[i], us[i].u, us[i].v, LightSampling::SolidAngle);
         return ls.pdf + ls.radiance[0];
     });
-    // Points where LightSampling::Economical samples the panel by area (R / h < 0.5).
+    // Points where LightSampling::Economical samples the panel by area: its half-diagonal R below
+    // half their distance h from its plane (rectangle.cpp).
+    const double half_diagonal_m = 0.5 * length(edge_u + edge_v);
+    const Vec3 panel_normal = normalize(cross(edge_u, edge_v));
     std::vector<int> far_points;
     for (int i = 0; i < calls; ++i)
-        if (points[i].y < 1.2) far_points.push_back(i);
+        if (half_diagonal_m < 0.5 * std::abs(dot(points[i] - corner, panel_normal)))
+            far_points.push_back(i);
     add("AreaLight::sample by area (Economical, points with R / h < 0.5)",
         static_cast<int>(far_points.size()), [&](int k) {
             const int i = far_points[k];
@@ -182,8 +187,7 @@ int main(int argc, char** argv) {
         const double len = length(d);
         shadow[i].origin = points[i];
         shadow[i].direction = d / len;
-        shadow[i].t_max = len * (1 - 1e-5) -
-                          (kRayOffsetRelative * maxAbsComponent(target) + kRayOffsetAbsolute_m);
+        shadow[i].t_max = len * (1 - 1e-5) - rayOffset_m(target);
     }
     SurfaceHit hit;
     add("Embree closest hit, with Candela's double refinement", calls,
@@ -191,8 +195,8 @@ int main(int argc, char** argv) {
     add("Embree shadow ray to the light", calls,
         [&](int i) { return scene.embree().occluded(shadow[i]) ? 1.0 : 0.0; });
     std::printf(
-        "%d calls each (the Economical row: the %zu points below y = 1.2), fastest of %d "
-        "rounds, one thread\n",
+        "%d calls each (the Economical row: the %zu points with R / h < 0.5), fastest of %d "
+        "rounds, one thread's CPU time\n",
         calls, far_points.size(), repeat);
     for (const Row& r : rows) std::printf("%8.1f ns  %s\n", r.ns, r.what);
     std::printf(

@@ -9,7 +9,6 @@
 //
 //   build/bench/bench_materials [--spp N] [--threads N] [--repeat N] [--diffuse A.json]
 //                               [--variant B.json]
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -71,12 +70,10 @@ int main(int argc, char** argv) {
             diffuse_path = bench::valueOf(argc, argv, i);
         else if (a == "--variant")
             variant_path = bench::valueOf(argc, argv, i);
-        else {
-            std::fprintf(stderr,
-                         "usage: bench_materials [--spp N] [--threads N] [--repeat N] "
-                         "[--diffuse A.json] [--variant B.json]\n");
-            return 2;
-        }
+        else
+            bench::badArgument(a,
+                               "unknown option (bench_materials [--spp N] [--threads N] "
+                               "[--repeat N] [--diffuse A.json] [--variant B.json])");
     }
     const LoadedScene diffuse = loadScene(diffuse_path);
     const LoadedScene variant = loadScene(variant_path);

@@ -3,7 +3,7 @@
 // the renderer costs. Figures are ratios measured in one run; never asserted anywhere.
 //
 //   build/bench/bench_render [scene.json] [--spp N] [--threads N] [--repeat N]
-//                            [--sampler sobol|independent] [--render-only]
+//                            [--sampler sobol|independent] [--render-only] [--variance K]
 //
 // Each repeat renders on all threads (or --threads), on one thread, then once more on one thread
 // recording every ray, and replays the recorded rays through Embree alone. It prints the ratio of
@@ -21,7 +21,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <string>
 #include <vector>
 

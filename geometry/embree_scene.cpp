@@ -424,7 +424,7 @@ Vec3 offsetRayOrigin(const Vec3& p, const Vec3& n, const Vec3& direction) {
     // Float Embree reconverts the origin (error ~ 2^-24 |p| per coordinate) and intersects the
     // surface just left with float arithmetic of the same order; the offset covers that with a
     // wide margin, plus an absolute floor for points near the world origin on large triangles.
-    const double offset = kRayOffsetRelative * maxAbsComponent(p) + kRayOffsetAbsolute_m;
+    const double offset = rayOffset_m(p);
     return dot(n, direction) < 0 ? p - n * offset : p + n * offset;
 }
 

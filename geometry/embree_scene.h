@@ -63,6 +63,10 @@ class EmbreeScene {
 // towards another surface point should stop short of that point by the same offset.
 inline constexpr double kRayOffsetRelative = 1e-6;    // ~17 float ulps of the coordinates
 inline constexpr double kRayOffsetAbsolute_m = 1e-5;  // floor near the world origin, m
+// The offset at p, m: kRayOffsetRelative max|p_i| + kRayOffsetAbsolute_m.
+inline double rayOffset_m(const Vec3& p) {
+    return kRayOffsetRelative * maxAbsComponent(p) + kRayOffsetAbsolute_m;
+}
 Vec3 offsetRayOrigin(const Vec3& p, const Vec3& n, const Vec3& direction);
 
 }  // namespace candela

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spectral/constants.h"
 #include "geometry/sin_cos.h"
+#include "spectral/constants.h"
 
 namespace candela {
 

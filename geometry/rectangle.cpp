@@ -38,8 +38,8 @@
 //   sensor's ray finds; PathSettings::behind_diffuse_bounces = 2): sensors facing a lit floor
 //   (bench/scenes/sensors_over_lit_floor.json, R / h = 0.35 at the floor) see the light through
 //   that one bounce alone, and get 1.39-1.47x the efficiency; the Cornell box sensors
-//   0.97-0.985x and its camera 0.98-1.01x. Solid angle at every vertex: the same 1.47x on the floor sensors,
-//   0.86x on the Cornell box sensors.
+//   0.97-0.985x and its camera 0.98-1.01x. Solid angle at every vertex: the same 1.47x on the
+//   floor sensors, 0.86x on the Cornell box sensors.
 #include <cmath>
 #include <memory>
 
@@ -77,9 +77,9 @@ class Rectangle final : public Shape {
 
     ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2,
                                  LightSampling how) const override {
-        if (!right_angled_ || small(ref, how)) return Shape::sampleSolidAngle(ref, u1, u2);
+        if (!right_angled_ || small(ref, how)) return Shape::sampleSolidAngle(ref, u1, u2, how);
         const SphericalRectangle sr = spherical(ref);
-        if (!useSolidAngle(sr)) return Shape::sampleSolidAngle(ref, u1, u2);
+        if (!useSolidAngle(sr)) return Shape::sampleSolidAngle(ref, u1, u2, how);
         double s = 0, t = 0;
         sr.sample(u1, u2, &s, &t);
         // The point from the rectangle's own parameters, exactly as sampleArea builds it, so it
@@ -89,9 +89,9 @@ class Rectangle final : public Shape {
 
     double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n,
                          LightSampling how) const override {
-        if (!right_angled_ || small(ref, how)) return Shape::pdfSolidAngle(ref, p, n);
+        if (!right_angled_ || small(ref, how)) return Shape::pdfSolidAngle(ref, p, n, how);
         const SphericalRectangle sr = spherical(ref);
-        if (!useSolidAngle(sr)) return Shape::pdfSolidAngle(ref, p, n);
+        if (!useSolidAngle(sr)) return Shape::pdfSolidAngle(ref, p, n, how);
         return 1.0 / sr.solidAngle_sr();  // uniform over the rectangle's directions, either side
     }
 

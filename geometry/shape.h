@@ -75,12 +75,12 @@ class Shape {
     virtual ShapeSample sampleArea(double u1, double u2) const = 0;
     // Default: area sampling converted to solid angle at `ref`. pdf 0 if the sample is edge-on.
     virtual ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2,
-                                         LightSampling how = LightSampling::SolidAngle) const;
+                                         LightSampling how) const;
     // The pdf per sr that sampleSolidAngle(ref, ., ., how) would give for the point `p` with
     // normal `n` on this shape, seen from `ref` (for multiple importance sampling of BSDF-sampled
     // hits).
     virtual double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n,
-                                 LightSampling how = LightSampling::SolidAngle) const;
+                                 LightSampling how) const;
     // The unit geometric normal at a surface point given Embree's primitive id and barycentrics.
     virtual Vec3 normalAt(const Vec3& p, unsigned prim_id) const = 0;
     // The unit u tangent at a surface point (orthogonal to normalAt), the x axis of the shading

@@ -50,9 +50,7 @@ CoatedDiffuseMaterial::CoatedDiffuseMaterial(SpectrumTextureRef albedo, Spectrum
         constant_tau_ = 0.0;
     else if (optical_depth_->isConstantInWavelength())
         constant_tau_ = optical_depth_->evaluate(ShadingPoint{}, min_nm);
-    const bool varies = film_.has_value() || !ior_->isConstantInWavelength() ||
-                        (optical_depth_ && !optical_depth_->isConstantInWavelength());
-    if (!varies) {
+    if (!film_ && !std::isnan(constant_eta_) && !std::isnan(constant_tau_)) {
         tables_.push_back(tabulate(0.5 * (min_nm + max_nm)));
         return;
     }
@@ -127,12 +125,20 @@ CoatedDiffuseMaterial::Table CoatedDiffuseMaterial::tabulate(double lambda_nm) c
 }
 
 CoatedDiffuseMaterial::Coating CoatedDiffuseMaterial::coatingAt(double lambda_nm) const {
+    // constant_tau_ is NaN only when optical_depth_ varies (it is 0 without one).
+    return coatingAt(
+        lambda_nm,
+        std::isnan(constant_eta_) ? ior_->evaluate(ShadingPoint{}, lambda_nm) : constant_eta_,
+        std::isnan(constant_tau_) ? optical_depth_->evaluate(ShadingPoint{}, lambda_nm)
+                                  : constant_tau_);
+}
+
+CoatedDiffuseMaterial::Coating CoatedDiffuseMaterial::coatingAt(double lambda_nm, double eta,
+                                                                double tau) const {
     Coating c;
     c.lambda_nm = lambda_nm;
-    c.eta = std::isnan(constant_eta_) ? ior_->evaluate(ShadingPoint{}, lambda_nm) : constant_eta_;
-    c.tau = !std::isnan(constant_tau_) ? constant_tau_
-            : optical_depth_           ? optical_depth_->evaluate(ShadingPoint{}, lambda_nm)
-                                       : 0.0;
+    c.eta = eta;
+    c.tau = tau;
     if (tables_.size() == 1) {
         c.a = c.b = &tables_[0];
         c.t = 0;
@@ -151,8 +157,15 @@ CoatedDiffuseMaterial::Coating CoatedDiffuseMaterial::coatingAt(double lambda_nm
 }
 
 CoatedDiffuseMaterial::Lanes CoatedDiffuseMaterial::lanesAt(const SampledWavelengths& wl) const {
+    // A varying index or optical depth at all lanes at once, from the textures' 1 nm tables.
+    const bool eta_varies = std::isnan(constant_eta_), tau_varies = std::isnan(constant_tau_);
+    const SampledSpectrum eta = eta_varies ? ior_->valueAt(ShadingPoint{}, wl) : SampledSpectrum();
+    const SampledSpectrum tau =
+        tau_varies ? optical_depth_->valueAt(ShadingPoint{}, wl) : SampledSpectrum();
     Lanes lanes;
-    for (int i = 0; i < SampledWavelengths::N; ++i) lanes[i] = coatingAt(wl.lambda_nm(i));
+    for (int i = 0; i < SampledWavelengths::N; ++i)
+        lanes[i] = coatingAt(wl.lambda_nm(i), eta_varies ? eta[i] : constant_eta_,
+                             tau_varies ? tau[i] : constant_tau_);
     return lanes;
 }
 

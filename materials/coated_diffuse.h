@@ -106,7 +106,8 @@ class CoatedDiffuseMaterial final : public Material {
     // T(mu) = exp(-tau / mu_t) for optical depth tau (dimensionless) and index eta.
     static double transmittance(double tau, double eta, double mu);
     Table tabulate(double lambda_nm) const;
-    Coating coatingAt(double lambda_nm) const;
+    Coating coatingAt(double lambda_nm) const;  // eta and tau evaluated at lambda_nm
+    Coating coatingAt(double lambda_nm, double eta, double tau) const;
     Lanes lanesAt(const SampledWavelengths& wl) const;
     double specularAlbedo(const Coating& c, double mu) const;  // E(mu)
     SampledSpectrum specularF(double cos, const Lanes& lanes) const;

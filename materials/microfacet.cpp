@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "spectral/constants.h"
 #include "geometry/sin_cos.h"
+#include "spectral/constants.h"
 
 namespace candela {
 

@@ -3,7 +3,9 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <new>
 #include <stdexcept>
+#include <string>
 
 #include "oiio_module/oiio_entries.h"
 
@@ -85,11 +87,20 @@ ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
                             joined(spec.channelnames));
     }
 
-    std::vector<float> file_pixels(static_cast<std::size_t>(img.width) * img.height * n);
+    // The header's size, not the machine, decides these two buffers: a size no allocation can
+    // give is the file's fault.
+    std::vector<float> file_pixels;
+    try {
+        file_pixels.resize(static_cast<std::size_t>(img.width) * img.height * n);
+        img.rgba.resize(static_cast<std::size_t>(img.width) * img.height * 4);
+    } catch (const std::bad_alloc&) {
+        throw ReadError(path + ": " + std::to_string(img.width) + " x " +
+                        std::to_string(img.height) + " pixels of " + std::to_string(n) +
+                        " channels: too large to read into memory");
+    }
     if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, file_pixels.data()))
         throw ReadError(path + ": cannot read the pixels: " + in->geterror());
     in->close();
-    img.rgba.resize(static_cast<std::size_t>(img.width) * img.height * 4);
     for (std::size_t p = 0; p < static_cast<std::size_t>(img.width) * img.height; ++p) {
         const float* src = &file_pixels[p * n];
         float* dst = &img.rgba[p * 4];

@@ -34,7 +34,6 @@ const OiioModuleApi* load(std::string* error) {
         *error = "cannot load the OpenImageIO module " + path + ": " + (e ? e : "unknown error");
         return nullptr;
     }
-    // Kept for the process: image readers may run until exit.
     dlerror();  // clear, so the one below is dlsym's
     const auto entry = reinterpret_cast<OiioModuleEntry>(dlsym(handle, kOiioEntrySymbol));
     if (!entry) {
@@ -51,7 +50,7 @@ const OiioModuleApi* load(std::string* error) {
         dlclose(handle);
         return nullptr;
     }
-    return api;
+    return api;  // the handle is kept for the process: image readers may run until exit
 }
 
 }  // namespace

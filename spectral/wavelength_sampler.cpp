@@ -61,9 +61,9 @@ SampledWavelengths WavelengthSampler::sample(double u, double lane_step) const {
     for (int i = 0; i < SampledWavelengths::N; ++i) {
         double ui = u + i * step;
         ui -= std::floor(ui);
-        // A u just below 0 (or a huge one) rounds to 1 here: keep ui in [0, 1), where the single
+        // A u within about 2^-54 below 0 rounds to 1 here: keep ui in [0, 1), where the single
         // step below cannot pass the last cell.
-        ui = std::min(ui, 0x1.fffffffffffffp-1);
+        ui = std::min(ui, std::nextafter(1.0, 0.0));
         size_t cell = guide_[std::min(static_cast<size_t>(ui * guide_.size()), guide_.size() - 1)];
         // Every cell holds more than 1 / guide_.size() of the CDF (see the constructor), so one
         // guide interval contains at most one cell boundary: one step, taken without a branch

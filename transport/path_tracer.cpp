@@ -28,10 +28,6 @@ double powerHeuristic(double a, double b) {
     return a2 + b2 > 0 ? a2 / (a2 + b2) : 0.0;
 }
 
-double offsetMargin_m(const Vec3& p) {
-    return kRayOffsetRelative * maxAbsComponent(p) + kRayOffsetAbsolute_m;
-}
-
 Ray spawnRay(const Vec3& p, const Vec3& n, const Vec3& dir, double distance) {
     Ray r;
     r.origin = offsetRayOrigin(p, n, dir);
@@ -46,7 +42,7 @@ Ray spawnRay(const Vec3& p, const Vec3& n, const Vec3& dir, double distance) {
         const Vec3 to_target = target - r.origin;
         const double len = length(to_target);
         if (len > 0) r.direction = to_target / len;
-        r.t_max = std::max(0.0, len * (1.0 - 1e-5) - offsetMargin_m(target));
+        r.t_max = std::max(0.0, len * (1.0 - 1e-5) - rayOffset_m(target));
     }
     return r;
 }
@@ -143,7 +139,7 @@ bool PathTracer::unoccluded(Ray shadow, const Vec3& wi, const SampledWavelengths
         Ray next;
         next.origin = offsetRayOrigin(hit.point, hit.normal, shadow.direction);
         next.direction = shadow.direction;
-        next.t_max = shadow.t_max - hit.t - 2.0 * offsetMargin_m(hit.point);
+        next.t_max = shadow.t_max - hit.t - 2.0 * rayOffset_m(hit.point);
         if (!(next.t_max > 0)) return true;
         shadow = next;
     }

@@ -539,7 +539,6 @@ TEST_CASE("the sensor JSON records the run: seed, sampler, light sampling, depth
     CHECK_THAT(version.out, Contains(run["candela_version"].get<std::string>()));
     CHECK(!run["candela_version"].get<std::string>().empty());
     // render writes the same record into outputs.sensors.
-    writeScene(dir, scene, "scene.json");
     REQUIRE(cli("render scene.json --seed 9 --spp 2 --quiet", dir).exit_code == 0);
     std::ifstream in(dir.work / "tiny.sensors.json");
     const json written = json::parse(in);

@@ -30,8 +30,6 @@ using nlohmann::json;
 
 using namespace candela::test;
 
-namespace {}  // namespace
-
 // ---- sensors: their own spp, lux maps ------------------------------------------------------
 
 namespace {

@@ -131,7 +131,7 @@ TEST_CASE("rectangle solid angle: Omega equals the closed forms", "[analytic]") 
             CHECK(sphericalOf(w).solidAngle_sr() == Approx(omega).epsilon(1e-8));
             if (!areaSampled(w, LightSampling::SolidAngle)) {  // and it is the rectangle's pdf
                 auto rect = shapeOf(w);
-                CHECK(1 / rect->sampleSolidAngle(w.ref, 0.5, 0.5).pdf ==
+                CHECK(1 / rect->sampleSolidAngle(w.ref, 0.5, 0.5, LightSampling::SolidAngle).pdf ==
                       Approx(omega).epsilon(1e-8));
             }
         }
@@ -158,7 +158,7 @@ TEST_CASE("rectangle solid angle: samples lie on the rectangle with pdf = pdfSol
         const Vec3 n = normalize(cross(w.u, w.v));
         for (int i = 0; i < 20000; ++i) {
             const double u1 = rng.uniform(), u2 = rng.uniform();
-            const ShapeSample s = rect->sampleSolidAngle(w.ref, u1, u2);
+            const ShapeSample s = rect->sampleSolidAngle(w.ref, u1, u2, LightSampling::SolidAngle);
             INFO(name << ", u = (" << u1 << ", " << u2 << ")");
             REQUIRE(std::isfinite(s.pdf));
             REQUIRE(s.pdf > 0);
@@ -166,7 +166,8 @@ TEST_CASE("rectangle solid angle: samples lie on the rectangle with pdf = pdfSol
             REQUIRE(std::abs(dot(q, n)) <= 1e-12 * (size + maxAbsComponent(w.origin)));
             const double sp = dot(q, w.u) / (w.lx * w.lx), tp = dot(q, w.v) / (w.ly * w.ly);
             REQUIRE((sp >= -1e-9 && sp <= 1 + 1e-9 && tp >= -1e-9 && tp <= 1 + 1e-9));
-            REQUIRE(rect->pdfSolidAngle(w.ref, s.point, s.normal) == s.pdf);
+            REQUIRE(rect->pdfSolidAngle(w.ref, s.point, s.normal, LightSampling::SolidAngle) ==
+                    s.pdf);
         }
     }
 }
@@ -207,7 +208,9 @@ TEST_CASE("rectangle solid angle: the pdf integrates to 1 over the rectangle's d
                 0.5 * (in_cone ? uniformConePdf(cos_max) : 0.0) + 0.5 * areaDirPdf(dir);
             Vec3 p;
             const bool hit = hitRectangle(w, dir, &p);
-            s.add(hit && mix > 0 ? rect->pdfSolidAngle(w.ref, p, normal) / mix : 0.0);
+            s.add(hit && mix > 0
+                      ? rect->pdfSolidAngle(w.ref, p, normal, LightSampling::SolidAngle) / mix
+                      : 0.0);
         }
         INFO(name << ": integral " << s.mean() << " +- " << s.stderr_());
         if (std::getenv("CANDELA_TEST_VERBOSE")) {
@@ -353,9 +356,11 @@ TEST_CASE("rectangle solid angle: the strategy is chosen from ref and the shape 
           "[analytic]") {
     auto rect = makeRectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
     SECTION("ref in the plane: area sampling, pdf 0 (edge-on)") {
-        const ShapeSample s = rect->sampleSolidAngle({3, 0.5, 0}, 0.2, 0.9);
+        const ShapeSample s =
+            rect->sampleSolidAngle({3, 0.5, 0}, 0.2, 0.9, LightSampling::SolidAngle);
         CHECK(s.pdf == 0.0);
-        CHECK(rect->pdfSolidAngle({3, 0.5, 0}, {0.5, 0.5, 0}, {0, 0, 1}) == 0.0);
+        CHECK(rect->pdfSolidAngle({3, 0.5, 0}, {0.5, 0.5, 0}, {0, 0, 1},
+                                  LightSampling::SolidAngle) == 0.0);
     }
     SECTION("Economical, small seen from ref (half-diagonal < h / 2): area, d^2 / (cos A)") {
         // The unit square's half-diagonal is 0.7071: h = 1.5 is below the switch, 1.3 above.
@@ -379,42 +384,45 @@ TEST_CASE("rectangle solid angle: the strategy is chosen from ref and the shape 
               Approx(omegaAt(1.3)).epsilon(1e-9));
         // SolidAngle (the default) keeps the solid angle however small: R / h = 0.07 here.
         const Vec3 far(0.3, 0.6, 10);
-        CHECK(1 / rect->sampleSolidAngle(far, 0.25, 0.75).pdf == Approx(omegaAt(10)).epsilon(1e-9));
-        CHECK(1 / rect->pdfSolidAngle(far, {0.5, 0.5, 0}, {0, 0, 1}) ==
+        CHECK(1 / rect->sampleSolidAngle(far, 0.25, 0.75, LightSampling::SolidAngle).pdf ==
               Approx(omegaAt(10)).epsilon(1e-9));
-        CHECK(1 / rect->sampleSolidAngle(below, 0.25, 0.75).pdf ==
+        CHECK(1 / rect->pdfSolidAngle(far, {0.5, 0.5, 0}, {0, 0, 1}, LightSampling::SolidAngle) ==
+              Approx(omegaAt(10)).epsilon(1e-9));
+        CHECK(1 / rect->sampleSolidAngle(below, 0.25, 0.75, LightSampling::SolidAngle).pdf ==
               Approx(omegaAt(1.5)).epsilon(1e-9));
     }
     SECTION("Omega below 1e-6 sr though not small by R / h (grazing, 1 km away): area sampling") {
         const Vec3 ref(1000, 0.5, 1e-3);  // h = 1 mm: R / h = 707, Omega ~ 1e-15 sr
-        const ShapeSample s = rect->sampleSolidAngle(ref, 0.5, 0.5);
+        const ShapeSample s = rect->sampleSolidAngle(ref, 0.5, 0.5, LightSampling::SolidAngle);
         const Vec3 d = s.point - ref;
         CHECK(s.pdf == Approx(lengthSquared(d) / (std::abs(d.z) / length(d))).epsilon(1e-9));
-        CHECK(rect->pdfSolidAngle(ref, s.point, s.normal) == s.pdf);
+        CHECK(rect->pdfSolidAngle(ref, s.point, s.normal, LightSampling::SolidAngle) == s.pdf);
     }
     SECTION("tiny solid angle (a 1 mm square 10 m away): area sampling, pdf d^2 / (cos A)") {
         auto tiny = makeRectangle({0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0});
         const Vec3 ref(3, 4, 8);
-        const ShapeSample s = tiny->sampleSolidAngle(ref, 0.25, 0.75);
+        const ShapeSample s = tiny->sampleSolidAngle(ref, 0.25, 0.75, LightSampling::SolidAngle);
         const Vec3 d = s.point - ref;
         const double area_pdf = lengthSquared(d) / (std::abs(d.z) / length(d)) / 1e-6;
         CHECK(s.pdf == Approx(area_pdf).epsilon(1e-12));
-        CHECK(tiny->pdfSolidAngle(ref, s.point, s.normal) == Approx(s.pdf).epsilon(1e-12));
+        CHECK(tiny->pdfSolidAngle(ref, s.point, s.normal, LightSampling::SolidAngle) ==
+              Approx(s.pdf).epsilon(1e-12));
         CHECK(s.point.x == Approx(0.25e-3));  // the area map: origin + u1 edge_u + u2 edge_v
     }
     SECTION("a skewed parallelogram keeps area sampling") {
         auto skew = makeRectangle({0, 0, 0}, {2, 0, 0}, {1, 3, 0});
         const Vec3 ref(0.5, 0.5, 0.3);
-        const ShapeSample s = skew->sampleSolidAngle(ref, 0.4, 0.6);
+        const ShapeSample s = skew->sampleSolidAngle(ref, 0.4, 0.6, LightSampling::SolidAngle);
         CHECK(s.point.x == Approx(0.8 + 0.6));
         const Vec3 d = s.point - ref;
         CHECK(s.pdf == Approx(lengthSquared(d) / (std::abs(d.z) / length(d)) / 6).epsilon(1e-12));
     }
     SECTION("the same ref always gives the same pdf, for every point") {
         const Vec3 ref(0.2, 0.7, -0.4);
-        const double pdf = rect->pdfSolidAngle(ref, {0.1, 0.1, 0}, {0, 0, 1});
-        CHECK(rect->pdfSolidAngle(ref, {0.9, 0.3, 0}, {0, 0, 1}) == pdf);
-        CHECK(rect->sampleSolidAngle(ref, 0.01, 0.99).pdf == pdf);
+        const double pdf =
+            rect->pdfSolidAngle(ref, {0.1, 0.1, 0}, {0, 0, 1}, LightSampling::SolidAngle);
+        CHECK(rect->pdfSolidAngle(ref, {0.9, 0.3, 0}, {0, 0, 1}, LightSampling::SolidAngle) == pdf);
+        CHECK(rect->sampleSolidAngle(ref, 0.01, 0.99, LightSampling::SolidAngle).pdf == pdf);
     }
 }
 
@@ -439,8 +447,10 @@ TEST_CASE("rectangle solid angle: lower noise under a close, large panel", "[sta
         Stats s;
         for (int i = 0; i < spp; ++i) {
             const double u1 = rng.uniform(), u2 = rng.uniform();
-            const ShapeSample ss = solid_angle ? panel->sampleSolidAngle(ref, u1, u2)
-                                               : panel->Shape::sampleSolidAngle(ref, u1, u2);
+            const ShapeSample ss =
+                solid_angle
+                    ? panel->sampleSolidAngle(ref, u1, u2, LightSampling::SolidAngle)
+                    : panel->Shape::sampleSolidAngle(ref, u1, u2, LightSampling::SolidAngle);
             const Vec3 wi = normalize(ss.point - ref);
             s.add(ss.pdf > 0 ? L * std::max(0.0, dot(wi, n)) / ss.pdf : 0.0);
         }

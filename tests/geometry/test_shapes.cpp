@@ -56,7 +56,8 @@ Stats integratePdfOverDirections(const Shape& shape, const Vec3& ref, uint64_t s
         Ray ray{ref, w};
         SurfaceHit hit;
         for (int k = 0; k < 16 && scene.intersect(ray, &hit); ++k) {
-            value += shape.pdfSolidAngle(ref, hit.point, hit.normal) * weight;
+            value +=
+                shape.pdfSolidAngle(ref, hit.point, hit.normal, LightSampling::SolidAngle) * weight;
             ray.origin = offsetRayOrigin(hit.point, hit.normal, w);  // continue past the hit
         }
         s.add(value);
@@ -70,9 +71,11 @@ Stats solidAngleFromSamples(const Shape& shape, const Vec3& ref, uint64_t seed, 
     Rng rng(seed);
     Stats s;
     for (int i = 0; i < n; ++i) {
-        const ShapeSample ss = shape.sampleSolidAngle(ref, rng.uniform(), rng.uniform());
+        const ShapeSample ss =
+            shape.sampleSolidAngle(ref, rng.uniform(), rng.uniform(), LightSampling::SolidAngle);
         REQUIRE(ss.pdf > 0);
-        REQUIRE(shape.pdfSolidAngle(ref, ss.point, ss.normal) == Approx(ss.pdf).epsilon(1e-9));
+        REQUIRE(shape.pdfSolidAngle(ref, ss.point, ss.normal, LightSampling::SolidAngle) ==
+                Approx(ss.pdf).epsilon(1e-9));
         REQUIRE(length(ss.normal) == Approx(1.0).epsilon(1e-12));
         s.add(1.0 / ss.pdf);
     }
@@ -197,8 +200,8 @@ TEST_CASE("E[1/pdf] of solid-angle samples is the subtended solid angle", "[stat
         scene.commit();
         Rng rng(32);
         for (int i = 0; i < 1000; ++i) {
-            const ShapeSample ss =
-                sphere->sampleSolidAngle({0, d, 0}, rng.uniform(), rng.uniform());
+            const ShapeSample ss = sphere->sampleSolidAngle({0, d, 0}, rng.uniform(), rng.uniform(),
+                                                            LightSampling::SolidAngle);
             const Vec3 w = ss.point - Vec3(0, d, 0);
             SurfaceHit hit;
             // Rays to the cone's rim graze the sphere; they must still hit (or barely miss).
@@ -243,9 +246,11 @@ TEST_CASE("E[1/pdf] of solid-angle samples is the subtended solid angle", "[stat
 
 TEST_CASE("Edge-on area samples have pdf 0", "[analytic]") {
     auto rect = makeRectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
-    const ShapeSample s = rect->sampleSolidAngle({5, 0.5, 0}, 0.3, 0.4);  // ref in the plane
+    const ShapeSample s = rect->sampleSolidAngle({5, 0.5, 0}, 0.3, 0.4,
+                                                 LightSampling::SolidAngle);  // ref in the plane
     CHECK(s.pdf == 0.0);
-    CHECK(rect->pdfSolidAngle({5, 0.5, 0}, {0.5, 0.5, 0}, {0, 0, 1}) == 0.0);
+    CHECK(rect->pdfSolidAngle({5, 0.5, 0}, {0.5, 0.5, 0}, {0, 0, 1}, LightSampling::SolidAngle) ==
+          0.0);
 }
 
 TEST_CASE("Degenerate shapes throw InputError naming the problem", "[analytic]") {

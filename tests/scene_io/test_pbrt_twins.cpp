@@ -310,6 +310,7 @@ std::vector<Piece> pieces(const Scene& scene) {
         } else if (e.shape->sphere(&center, &radius, &inside)) {
             p.corners = {center, Vec3(radius, inside ? 1 : 0, 0)};
         }
+        REQUIRE(!p.corners.empty());  // neither triangles nor a sphere: not in these scenes
         for (double nm : kProbe_nm) {
             const SampledWavelengths wl = SampledWavelengths::fixed(nm);
             const Vec3 z(0, 0, 1);

@@ -231,16 +231,23 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
                          cornerG(-a - x, -a - z);
         return L_nm * kPi * f;
     };
-    const int cells = 800;  // 2.5 cm: the midpoint rule's error is ~1e-5 on a kernel 1.2 m wide
-    const double step = 2 * half / cells;
-    double expected_nm = 0;
-    for (int i = 0; i < cells; ++i)
-        for (int k = 0; k < cells; ++k) {
-            const double x = -half + (i + 0.5) * step, z = -half + (k + 0.5) * step;
-            const double d2 =
-                (x - sensor.x) * (x - sensor.x) + hs * hs + (z - sensor.z) * (z - sensor.z);
-            expected_nm += rho / kPi * floorIrradiance(x, z) * hs * hs / (d2 * d2) * step * step;
-        }
+    // E_sensor by the midpoint rule over cells x cells squares of the floor.
+    auto sensorIrradiance_nm = [&](int cells) {
+        const double step = 2 * half / cells;
+        double sum = 0;
+        for (int i = 0; i < cells; ++i)
+            for (int k = 0; k < cells; ++k) {
+                const double x = -half + (i + 0.5) * step, z = -half + (k + 0.5) * step;
+                const double d2 =
+                    (x - sensor.x) * (x - sensor.x) + hs * hs + (z - sensor.z) * (z - sensor.z);
+                sum += rho / kPi * floorIrradiance(x, z) * hs * hs / (d2 * d2) * step * step;
+            }
+        return sum;
+    };
+    // 800 cells of 2.5 cm on a kernel 1.2 m wide; halving them moves the result by well under
+    // the 1e-4 the checks below allow (the midpoint rule's error falls as the cell size squared).
+    const double expected_nm = sensorIrradiance_nm(800);
+    CHECK(sensorIrradiance_nm(400) == Approx(expected_nm).epsilon(1e-4));
     const double expected = expected_nm * 470.0;  // W/m2 over 360-830 nm (flat spectrum)
     // The corner formula against E = L int h^2 / r^4 dA over the panel (midpoint rule, 400^2
     // cells), at a point off the panel's axis.
@@ -304,7 +311,7 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
                         << " expected " << expected);
         CHECK(std::abs(r.radiometric[0] - expected) <
               4 * r.radiometric_stderr[0] + 1e-4 * expected);
-        CHECK(r.radiometric_stderr[0] < 0.01 * expected);
+        CHECK(r.radiometric_stderr[0] < 5e-4 * expected);  // small enough to see a 0.2% bias
         estimates[j++] = r.radiometric[0];
         if (!first) continue;
         const SensorResult& r_up = results.at(1);
@@ -312,11 +319,13 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
                                   << " expected " << expected_up);
         CHECK(std::abs(r_up.radiometric[0] - expected_up) <
               4 * r_up.radiometric_stderr[0] + 1e-5 * expected_up);
+        CHECK(r_up.radiometric_stderr[0] < 1e-4 * expected_up);
         const test::Estimate L =
             test::radianceAt550(scene, onto_floor, 1 << 20, 5, 0, settings.path);
         INFO("onto the floor: L = " << L.mean << " +- " << L.stderr_ << " expected "
                                     << expected_L_nm);
         CHECK(std::abs(L.mean - expected_L_nm) < 4 * L.stderr_ + 1e-5 * expected_L_nm);
+        CHECK(L.stderr_ < 2e-4 * expected_L_nm);
     }
     CHECK(estimates[0] != estimates[2]);  // the two strategies drew different samples
     CHECK(estimates[1] == estimates[2]);  // the default samples in solid angle one bounce in

@@ -84,11 +84,12 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
         }
     SECTION("sphere: the far side of an outside sphere has density 0, an inside sphere uses area") {
         auto sphere = makeSphere({0, 2, 0}, 0.5, false);
-        CHECK(sphere->pdfSolidAngle(ref, {0, 2.5, 0}, {0, 1, 0}) == 0.0);
-        CHECK(sphere->pdfSolidAngle(ref, {0, 1.5, 0}, {0, -1, 0}) > 0.0);
+        CHECK(sphere->pdfSolidAngle(ref, {0, 2.5, 0}, {0, 1, 0}, LightSampling::SolidAngle) == 0.0);
+        CHECK(sphere->pdfSolidAngle(ref, {0, 1.5, 0}, {0, -1, 0}, LightSampling::SolidAngle) > 0.0);
         auto room = makeSphere({0, 0, 0}, 2.0, true);
-        const ShapeSample s = room->sampleSolidAngle({0.1, 0.2, 0.3}, 0.3, 0.6);
-        CHECK(room->pdfSolidAngle({0.1, 0.2, 0.3}, s.point, s.normal) ==
+        const ShapeSample s =
+            room->sampleSolidAngle({0.1, 0.2, 0.3}, 0.3, 0.6, LightSampling::SolidAngle);
+        CHECK(room->pdfSolidAngle({0.1, 0.2, 0.3}, s.point, s.normal, LightSampling::SolidAngle) ==
               Approx(s.pdf).epsilon(1e-9));
     }
 }
