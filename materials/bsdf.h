@@ -50,6 +50,12 @@ struct BsdfSample {
     }
 };
 
+// f and pdf of one pair of directions (Material::evalAndPdf): what a light sample's MIS needs.
+struct BsdfEval {
+    SampledSpectrum f;  // 1/sr
+    double pdf = 0;     // 1/sr
+};
+
 // Local-frame helpers (z = normal).
 inline double cosTheta(const Vec3& w) { return w.z; }
 inline double absCosTheta(const Vec3& w) { return std::abs(w.z); }

@@ -274,6 +274,13 @@ double CoatedDiffuseMaterial::pdf(const ShadingPoint& at, const Vec3& wo, const 
     return pdf(outgoing(at, wo.z, wl), wo, wi);
 }
 
+BsdfEval CoatedDiffuseMaterial::evalAndPdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
+                                           const SampledWavelengths& wl) const {
+    if (!(wo.z > 0) || !(wi.z > 0)) return {};
+    const Outgoing o = outgoing(at, wo.z, wl);
+    return {eval(o, wo, wi), pdf(o, wo, wi)};
+}
+
 BsdfSample CoatedDiffuseMaterial::sample(const ShadingPoint& at, const Vec3& wo,
                                          const SampledWavelengths& wl, double uc, double u1,
                                          double u2) const {

@@ -18,6 +18,11 @@ double DiffuseMaterial::pdf(const ShadingPoint&, const Vec3& wo, const Vec3& wi,
     return cosineHemispherePdf(wi.z);
 }
 
+BsdfEval DiffuseMaterial::evalAndPdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
+                                     const SampledWavelengths& wl) const {
+    return {DiffuseMaterial::eval(at, wo, wi, wl), DiffuseMaterial::pdf(at, wo, wi, wl)};
+}
+
 BsdfSample DiffuseMaterial::sample(const ShadingPoint& at, const Vec3& wo,
                                    const SampledWavelengths& wl, double, double u1,
                                    double u2) const {

@@ -4,6 +4,7 @@
 //
 // Contract, tested for every material (tests/materials):
 //   sample(wo).weight() == eval(wo, wi) |cos theta_i| / pdf(wo, wi) for non-delta lobes;
+//   evalAndPdf(wo, wi) == {eval(wo, wi), pdf(wo, wi)} exactly;
 //   int pdf(wo, wi) dwi <= 1; f(wo, wi) = f(wi, wo) for reflection (reciprocity);
 //   int f |cos theta_i| dwi <= 1 (no material reflects and transmits more than it receives).
 #pragma once
@@ -31,6 +32,12 @@ class Material {
                                  const SampledWavelengths& wl) const = 0;
     virtual double pdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
                        const SampledWavelengths& wl) const = 0;
+    // eval() and pdf() in one call, the same numbers to the bit: a light sample needs both, and
+    // materials whose two share work (coated_diffuse's per-lane coating) do it once.
+    virtual BsdfEval evalAndPdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
+                                const SampledWavelengths& wl) const {
+        return {eval(at, wo, wi, wl), pdf(at, wo, wi, wl)};
+    }
     // uc chooses a lobe, (u1, u2) the direction within it. An invalid sample (pdf 0) ends the path.
     virtual BsdfSample sample(const ShadingPoint& at, const Vec3& wo, const SampledWavelengths& wl,
                               double uc, double u1, double u2) const = 0;

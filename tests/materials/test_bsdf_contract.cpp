@@ -36,6 +36,7 @@
 #include "materials/fresnel.h"
 #include "materials/thin_dielectric.h"
 #include "spectral/constants.h"
+#include "spectral/wavelength_sampler.h"
 
 using namespace candela;
 using candela::test::dielectricFresnel;
@@ -328,6 +329,91 @@ TEST_CASE("sample() weight and pdf equal eval() |cos| / pdf() and pdf()", "[anal
                 CHECK(worst_weight < 1e-5);
                 CHECK(worst_pdf < 1e-6);
             }
+        }
+    }
+}
+
+// Four different wavelengths in 360-830 nm, as a path draws them.
+SampledWavelengths spreadWavelengths(double u) {
+    static const WavelengthSampler sampler(360, 830);
+    return sampler.sample(u);
+}
+
+// Straight lines in wavelength (360 nm -> 830 nm), written out here for the lane test below.
+double linear(double at_360, double at_830, double lambda_nm) {
+    return at_360 + (at_830 - at_360) * (lambda_nm - 360.0) / (830.0 - 360.0);
+}
+constexpr double kAlbedo[] = {0.2, 0.9}, kIndex[] = {1.7, 1.4}, kDepth[] = {0.4, 0.05};
+
+// coated_diffuse whose albedo, index and (absorbing) optical depth vary with wavelength, so that
+// each lane has a coating of its own.
+std::shared_ptr<Material> dispersedPaint(double alpha, bool absorbing) {
+    auto line = [](const double(&v)[2]) {
+        return constantTexture(Spectrum::piecewiseLinear({360, 830}, {v[0], v[1]}), 360, 830);
+    };
+    return std::make_shared<CoatedDiffuseMaterial>(line(kAlbedo), line(kIndex), alpha, std::nullopt,
+                                                   360, 830, absorbing ? line(kDepth) : nullptr);
+}
+
+TEST_CASE("evalAndPdf() gives eval() and pdf() to the bit", "[analytic]") {
+    std::vector<Case> cases = allCases();
+    cases.push_back({"coated_diffuse varying in lambda", dispersedPaint(0.3, true), Kind::kCoated});
+    cases.push_back(
+        {"coated_diffuse varying in lambda smooth", dispersedPaint(0.0, false), Kind::kCoated});
+    Rng rng(31);
+    for (const Case& c : cases) {
+        int positive = 0, differ = 0;
+        for (int k = 0; k < 500; ++k) {
+            const Vec3 wo = rng.sphere(), wi = rng.sphere();
+            const SampledWavelengths wl = spreadWavelengths(rng.next());
+            const BsdfEval both = c.material->evalAndPdf(kAt, wo, wi, wl);
+            const SampledSpectrum f = c.material->eval(kAt, wo, wi, wl);
+            const double pdf = c.material->pdf(kAt, wo, wi, wl);
+            for (int i = 0; i < SampledWavelengths::N; ++i) differ += both.f[i] != f[i];
+            differ += both.pdf != pdf;
+            positive += pdf > 0;
+        }
+        INFO(c.name << ": " << positive << " of 500 pairs with pdf > 0");
+        CHECK(positive > 50);
+        CHECK(differ == 0);
+    }
+}
+
+TEST_CASE("coated_diffuse varying in lambda: each lane is the coating of its own wavelength",
+          "[analytic]") {
+    // Lane i of a material whose albedo, index and optical depth vary must be the material with
+    // lane i's values everywhere, built by the test from its own straight lines. The tables in
+    // wavelength (every 5 nm) and the textures' 1 nm tables are linear interpolations, so only
+    // their second-order error and single precision separate the two (measured: up to 3e-5 with
+    // an absorbing coating, from K, X and Fbar between the 5 nm tables; 0 for a clear one).
+    Rng rng(32);
+    for (const double alpha : {0.0, 0.3}) {
+        for (const bool absorbing : {false, true}) {
+            const std::shared_ptr<Material> varying = dispersedPaint(alpha, absorbing);
+            double worst = 0, lowest = INFINITY, highest = 0;
+            for (int k = 0; k < 200; ++k) {
+                Vec3 wo = rng.sphere(), wi = rng.sphere();
+                wo.z = std::abs(wo.z);
+                wi.z = std::abs(wi.z);
+                const SampledWavelengths wl = spreadWavelengths(rng.next());
+                const SampledSpectrum f = varying->eval(kAt, wo, wi, wl);
+                for (int i = 0; i < SampledWavelengths::N; ++i) {
+                    const double lambda = wl.lambda_nm(i);
+                    const std::shared_ptr<Material> fixed =
+                        paint(linear(kAlbedo[0], kAlbedo[1], lambda),
+                              linear(kIndex[0], kIndex[1], lambda), alpha,
+                              absorbing ? linear(kDepth[0], kDepth[1], lambda) : 0.0);
+                    const double expected =
+                        fixed->eval(kAt, wo, wi, SampledWavelengths::fixed(lambda))[0];
+                    if (!(expected > 0)) continue;
+                    worst = std::max(worst, std::abs(f[i] - expected) / expected);
+                    lowest = std::min(lowest, f[i] / expected);
+                    highest = std::max(highest, f[i] / expected);
+                }
+            }
+            INFO("alpha " << alpha << (absorbing ? ", absorbing" : ", clear")
+                          << ": f / expected in [" << lowest << ", " << highest << "]");
+            CHECK(worst < 1e-4);
         }
     }
 }
