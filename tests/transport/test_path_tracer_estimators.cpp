@@ -2,6 +2,7 @@
 // BSDF-sampled hit on an emitter is exactly the density light sampling gives that point), Russian
 // roulette (unbiased), the exact delta-light term of sensors (not counted twice), fewer than four
 // active wavelength lanes, and determinism. Monte Carlo checks: within 4 standard errors.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -59,6 +60,7 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
             const Scene::ShapeEntry& entry = scene.shape(id);
             REQUIRE(entry.light);
             int checked = 0;
+            double rect_pdf_low = INFINITY, rect_pdf_high = 0;  // SolidAngle: the same 1 / Omega
             for (int k = 0; k < 400; ++k) {
                 const LightSample s = entry.light->sample(ref, n, SampledWavelengths::fixed(550),
                                                           rng.uniform(), rng.uniform(), how);
@@ -78,9 +80,18 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
                               << (how == LightSampling::Economical));
                 CHECK(entry.light->pdf(ref, hit.point, hit.normal, how) ==
                       Approx(s.pdf).epsilon(1e-6));
+                if (id == ids[1]) {
+                    // The unit square in the plane y = 1: by area, pdf = d^2 / (A |cos theta_l|).
+                    const double by_area = s.distance * s.distance / std::abs(s.wi.y);
+                    if (how == LightSampling::Economical) CHECK(s.pdf == Approx(by_area));
+                    rect_pdf_low = std::min(rect_pdf_low, s.pdf);
+                    rect_pdf_high = std::max(rect_pdf_high, s.pdf);
+                }
                 ++checked;
             }
             CHECK(checked > 100);
+            if (id == ids[1] && how == LightSampling::SolidAngle)
+                CHECK(rect_pdf_high == Approx(rect_pdf_low).epsilon(1e-9));
         }
     SECTION("sphere: the far side of an outside sphere has density 0, an inside sphere uses area") {
         auto sphere = makeSphere({0, 2, 0}, 0.5, false);
