@@ -15,13 +15,17 @@ namespace candela {
 namespace {
 
 // libpng's error callback must not return: it keeps the message and jumps back to the setjmp in
-// writePngFile (no C++ object lives between the two).
+// writePngFile (no C++ object lives between the two). libpng's own write function reports a
+// failed fwrite as just "Write Error": the reason (a full disk, a file size limit) is in errno,
+// which writePngFile clears before it starts.
 struct PngErrorMessage {
     char text[256] = "";
 };
 [[noreturn]] void keepPngError(png_structp png, png_const_charp message) {
+    const int reason = errno;
     auto* m = static_cast<PngErrorMessage*>(png_get_error_ptr(png));
-    std::snprintf(m->text, sizeof m->text, "%s", message ? message : "libpng error");
+    std::snprintf(m->text, sizeof m->text, "%s%s%s", message ? message : "libpng error",
+                  reason ? ": " : "", reason ? std::strerror(reason) : "");
     png_longjmp(png, 1);
 }
 void ignorePngWarning(png_structp, png_const_charp) {}
@@ -47,6 +51,7 @@ bool writePngFile(std::FILE* file, const Rgb8Image& image, bool srgb_chunk,
         return false;
     }
     png_init_io(png, file);
+    errno = 0;
     png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     // The sRGB chunk (absolute colorimetric) with the gAMA (45455) and cHRM (Rec. 709, D65)

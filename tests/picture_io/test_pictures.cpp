@@ -1,13 +1,17 @@
-// Pictures through OpenImageIO: PNGs written by picture_io/png_writer.h (pixels exact, the sRGB tag and
-// its companion chunks as the PNG specification lists them, atomic), images of any format read
+// Pictures through OpenImageIO: PNGs written by picture_io/png_writer.h (pixels exact, the sRGB tag
+// and its companion chunks as the PNG specification lists them, atomic), images of any format read
 // by picture_io/image_file.h (a PNG and an OpenEXR written here, so every value is known), and the
-// false-colour legend's FreeType text (picture_io/falsecolor.h): present, as tall as the picture asks,
-// and a clear error when the font file is missing.
+// false-colour legend's FreeType text (picture_io/falsecolor.h): present, as tall as the picture
+// asks, and a clear error when the font file is missing.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -127,6 +131,36 @@ TEST_CASE("writePng: a missing folder or a bad image is an IoError naming the fi
     Rgb8Image short_image = pattern(4, 4);
     short_image.rgb.resize(10);
     CHECK_THROWS_AS(writePng((dir / "short.png").string(), short_image), IoError);
+    CHECK(fs::is_empty(dir));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("writePng: a write that fails partway names the file and the system's reason, no file",
+          "[io]") {
+    // A file size limit (RLIMIT_FSIZE, with SIGXFSZ ignored) makes fwrite fail with EFBIG once
+    // the PNG passes 4 KiB, as a full disk would with ENOSPC: libpng says only "Write Error".
+    const fs::path dir = scratchDir() / "limited";
+    fs::create_directories(dir);
+    const fs::path path = dir / "big.png";
+    rlimit before{};
+    REQUIRE(getrlimit(RLIMIT_FSIZE, &before) == 0);
+    void (*previous)(int) = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limited = before;
+    limited.rlim_cur = 4096;
+    REQUIRE(setrlimit(RLIMIT_FSIZE, &limited) == 0);
+    Rgb8Image noise = pattern(256, 256);  // 192 KiB of pseudo-random bytes: incompressible
+    uint32_t state = 12345;
+    for (std::uint8_t& byte : noise.rgb)
+        byte = static_cast<std::uint8_t>((state = state * 1664525u + 1013904223u) >> 24);
+    std::string message;
+    try {
+        writePng(path.string(), noise);
+    } catch (const IoError& e) {
+        message = e.what();
+    }
+    setrlimit(RLIMIT_FSIZE, &before);
+    std::signal(SIGXFSZ, previous);
+    CHECK_THAT(message, Catch::Contains("big.png") && Catch::Contains(std::strerror(EFBIG)));
     CHECK(fs::is_empty(dir));
     fs::remove_all(dir);
 }
