@@ -56,6 +56,19 @@ double ConductorMaterial::pdf(const ShadingPoint&, const Vec3& wo, const Vec3& w
     return distribution_.visibleD(wo, wm) / (4.0 * std::abs(dot(wo, wm)));
 }
 
+BsdfEval ConductorMaterial::evalAndPdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
+                                       const SampledWavelengths& wl) const {
+    // eval() and pdf() above, term for term.
+    if (distribution_.effectivelySmooth() || !(wo.z > 0) || !(wi.z > 0)) return {};
+    Vec3 wm = wo + wi;
+    const double len = length(wm);
+    if (len == 0) return {};
+    wm = wm / len;
+    const double value = distribution_.D(wm) * distribution_.G(wo, wi) / (4.0 * wo.z * wi.z);
+    return {fresnel(at, dot(wo, wm), wl) * static_cast<float>(value),
+            distribution_.visibleD(wo, wm) / (4.0 * std::abs(dot(wo, wm)))};
+}
+
 BsdfSample ConductorMaterial::sample(const ShadingPoint& at, const Vec3& wo,
                                      const SampledWavelengths& wl, double, double u1,
                                      double u2) const {

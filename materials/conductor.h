@@ -32,6 +32,9 @@ class ConductorMaterial final : public Material {
                          const SampledWavelengths& wl) const override;
     double pdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
                const SampledWavelengths& wl) const override;
+    // The half vector found once for both.
+    BsdfEval evalAndPdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
+                        const SampledWavelengths& wl) const override;
     BsdfSample sample(const ShadingPoint& at, const Vec3& wo, const SampledWavelengths& wl,
                       double uc, double u1, double u2) const override;
 

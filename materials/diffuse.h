@@ -22,7 +22,7 @@ class DiffuseMaterial final : public Material {
                          const SampledWavelengths& wl) const override;
     double pdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
                const SampledWavelengths& wl) const override;
-    // Both without a virtual call each.
+    // One virtual call for both (eval and pdf inlined into it).
     BsdfEval evalAndPdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
                         const SampledWavelengths& wl) const override;
     BsdfSample sample(const ShadingPoint& at, const Vec3& wo, const SampledWavelengths& wl,

@@ -15,20 +15,36 @@ namespace candela {
 namespace {
 
 // libpng's error callback must not return: it keeps the message and jumps back to the setjmp in
-// writePngFile (no C++ object lives between the two). libpng's own write function reports a
-// failed fwrite as just "Write Error": the reason (a full disk, a file size limit) is in errno,
-// which writePngFile clears before it starts.
+// writePngFile (no C++ object lives between the two). Writes go through writeBytes, which keeps
+// the reason of a failed fwrite (a full disk, a file size limit: libpng's own message is just
+// "Write Error") for the message.
 struct PngErrorMessage {
     char text[256] = "";
+    int write_errno = 0;  // of the fwrite that failed, else 0
+};
+struct PngSink {
+    std::FILE* file;
+    PngErrorMessage* error;
 };
 [[noreturn]] void keepPngError(png_structp png, png_const_charp message) {
-    const int reason = errno;
     auto* m = static_cast<PngErrorMessage*>(png_get_error_ptr(png));
     std::snprintf(m->text, sizeof m->text, "%s%s%s", message ? message : "libpng error",
-                  reason ? ": " : "", reason ? std::strerror(reason) : "");
+                  m->write_errno ? ": " : "", m->write_errno ? std::strerror(m->write_errno) : "");
     png_longjmp(png, 1);
 }
 void ignorePngWarning(png_structp, png_const_charp) {}
+void writeBytes(png_structp png, png_bytep data, png_size_t length) {
+    auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+    errno = 0;
+    if (std::fwrite(data, 1, length, sink->file) != length) {
+        sink->error->write_errno = errno ? errno : EIO;
+        png_error(png, "Write Error");
+    }
+}
+void flushBytes(png_structp png) {
+    // writePng flushes and checks the file itself after the last row.
+    (void)png;
+}
 
 // Writes the whole PNG to `file`; false with *error set if libpng fails.
 bool writePngFile(std::FILE* file, const Rgb8Image& image, bool srgb_chunk,
@@ -50,8 +66,8 @@ bool writePngFile(std::FILE* file, const Rgb8Image& image, bool srgb_chunk,
         png_destroy_write_struct(&png, &info);
         return false;
     }
-    png_init_io(png, file);
-    errno = 0;
+    PngSink sink{file, error};
+    png_set_write_fn(png, &sink, writeBytes, flushBytes);
     png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     // The sRGB chunk (absolute colorimetric) with the gAMA (45455) and cHRM (Rec. 709, D65)

@@ -157,8 +157,10 @@ SampledSpectrum PathTracer::directLight(const Vertex& v, const SpectrumTexture* 
         if (!(s.pdf > 0) || s.radiance.isZero()) continue;
         const Vec3 wi = v.shading.toLocal(s.wi);
         if (!sidesAgree(v.wo, wi, v.wo_dot_ng, dot(v.ng, s.wi))) continue;
-        const BsdfEval f = v.material->evalAndPdf(v.at, v.wo, wi, wl);
-        if (f.f.isZero()) continue;
+        // A delta light needs no MIS weight, so no pdf.
+        const BsdfEval bsdf = s.delta ? BsdfEval{v.material->eval(v.at, v.wo, wi, wl), 0.0}
+                                      : v.material->evalAndPdf(v.at, v.wo, wi, wl);
+        if (bsdf.f.isZero()) continue;
         SampledSpectrum transmittance(1.0f);
         if (!unoccluded(spawnRay(v.p, v.ng, s.wi, s.distance), s.wi, &wl, &transmittance, nullptr))
             continue;
@@ -168,8 +170,8 @@ SampledSpectrum PathTracer::directLight(const Vertex& v, const SpectrumTexture* 
             if (!std::isfinite(s.distance)) continue;
             transmittance *= beerLambert(*medium, v.p, s.distance, wl);
         }
-        const double w = s.delta ? 1.0 : powerHeuristic(s.pdf, f.pdf);
-        ld += f.f * s.radiance * transmittance * static_cast<float>(std::abs(wi.z) / s.pdf * w);
+        const double w = s.delta ? 1.0 : powerHeuristic(s.pdf, bsdf.pdf);
+        ld += bsdf.f * s.radiance * transmittance * static_cast<float>(std::abs(wi.z) / s.pdf * w);
     }
     return ld;
 }

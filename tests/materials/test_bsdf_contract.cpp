@@ -17,6 +17,7 @@
 // and scattered into all wi, int f(wi, wo) |cos theta_i| dwi <= 1, which by the generalised
 // reciprocity above is int f(wo, wi) |cos theta_i| (n_i / n_o)^2 dwi (Veach 1997, section 5.2;
 // the adjoint BSDF). For a sample that is weight() * eta^2.
+#include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
@@ -333,6 +334,8 @@ TEST_CASE("sample() weight and pdf equal eval() |cos| / pdf() and pdf()", "[anal
     }
 }
 
+namespace {
+
 // Four different wavelengths in 360-830 nm, as a path draws them.
 SampledWavelengths spreadWavelengths(double u) {
     static const WavelengthSampler sampler(360, 830);
@@ -340,8 +343,9 @@ SampledWavelengths spreadWavelengths(double u) {
 }
 
 // Straight lines in wavelength (360 nm -> 830 nm), written out here for the lane test below.
-double linear(double at_360, double at_830, double lambda_nm) {
-    return at_360 + (at_830 - at_360) * (lambda_nm - 360.0) / (830.0 - 360.0);
+double straightLine(const double (&at_360_and_830)[2], double lambda_nm) {
+    return at_360_and_830[0] +
+           (at_360_and_830[1] - at_360_and_830[0]) * (lambda_nm - 360.0) / (830.0 - 360.0);
 }
 constexpr double kAlbedo[] = {0.2, 0.9}, kIndex[] = {1.7, 1.4}, kDepth[] = {0.4, 0.05};
 
@@ -354,6 +358,13 @@ std::shared_ptr<Material> dispersedPaint(double alpha, bool absorbing) {
     return std::make_shared<CoatedDiffuseMaterial>(line(kAlbedo), line(kIndex), alpha, std::nullopt,
                                                    360, 830, absorbing ? line(kDepth) : nullptr);
 }
+
+bool sameBits(float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b); }
+bool sameBits(double a, double b) {
+    return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b);
+}
+
+}  // namespace
 
 TEST_CASE("evalAndPdf() gives eval() and pdf() to the bit", "[analytic]") {
     std::vector<Case> cases = allCases();
@@ -369,8 +380,8 @@ TEST_CASE("evalAndPdf() gives eval() and pdf() to the bit", "[analytic]") {
             const BsdfEval both = c.material->evalAndPdf(kAt, wo, wi, wl);
             const SampledSpectrum f = c.material->eval(kAt, wo, wi, wl);
             const double pdf = c.material->pdf(kAt, wo, wi, wl);
-            for (int i = 0; i < SampledWavelengths::N; ++i) differ += both.f[i] != f[i];
-            differ += both.pdf != pdf;
+            for (int i = 0; i < SampledWavelengths::N; ++i) differ += !sameBits(both.f[i], f[i]);
+            differ += !sameBits(both.pdf, pdf);
             positive += pdf > 0;
         }
         INFO(c.name << ": " << positive << " of 500 pairs with pdf > 0");
@@ -382,37 +393,47 @@ TEST_CASE("evalAndPdf() gives eval() and pdf() to the bit", "[analytic]") {
 TEST_CASE("coated_diffuse varying in lambda: each lane is the coating of its own wavelength",
           "[analytic]") {
     // Lane i of a material whose albedo, index and optical depth vary must be the material with
-    // lane i's values everywhere, built by the test from its own straight lines. The tables in
-    // wavelength (every 5 nm) and the textures' 1 nm tables are linear interpolations, so only
-    // their second-order error and single precision separate the two (measured: up to 3e-5 with
-    // an absorbing coating, from K, X and Fbar between the 5 nm tables; 0 for a clear one).
+    // lane i's values everywhere, built by the test from its own straight lines. K, X and Fbar
+    // are interpolated between tables every 5 nm, where the index moves by 0.0032 and the optical
+    // depth by 0.0037: the second-order error of that, (5 nm)^2 / 8 |g''| / g, is of order 1e-5
+    // (measured: up to 3e-5 with an absorbing coating, 3e-6 for a clear one). Using lane
+    // 0's index at every lane gives 0.6 to 1.28.
     Rng rng(32);
     for (const double alpha : {0.0, 0.3}) {
         for (const bool absorbing : {false, true}) {
             const std::shared_ptr<Material> varying = dispersedPaint(alpha, absorbing);
             double worst = 0, lowest = INFINITY, highest = 0;
-            for (int k = 0; k < 200; ++k) {
-                Vec3 wo = rng.sphere(), wi = rng.sphere();
-                wo.z = std::abs(wo.z);
-                wi.z = std::abs(wi.z);
+            int compared = 0;
+            for (int k = 0; k < 12; ++k) {
                 const SampledWavelengths wl = spreadWavelengths(rng.next());
-                const SampledSpectrum f = varying->eval(kAt, wo, wi, wl);
+                std::vector<std::pair<Vec3, Vec3>> directions;
+                for (int d = 0; d < 16; ++d) {
+                    Vec3 wo = rng.sphere(), wi = rng.sphere();
+                    wo.z = std::abs(wo.z);
+                    wi.z = std::abs(wi.z);
+                    directions.emplace_back(wo, wi);
+                }
                 for (int i = 0; i < SampledWavelengths::N; ++i) {
-                    const double lambda = wl.lambda_nm(i);
+                    const double lambda_nm = wl.lambda_nm(i);
                     const std::shared_ptr<Material> fixed =
-                        paint(linear(kAlbedo[0], kAlbedo[1], lambda),
-                              linear(kIndex[0], kIndex[1], lambda), alpha,
-                              absorbing ? linear(kDepth[0], kDepth[1], lambda) : 0.0);
-                    const double expected =
-                        fixed->eval(kAt, wo, wi, SampledWavelengths::fixed(lambda))[0];
-                    if (!(expected > 0)) continue;
-                    worst = std::max(worst, std::abs(f[i] - expected) / expected);
-                    lowest = std::min(lowest, f[i] / expected);
-                    highest = std::max(highest, f[i] / expected);
+                        paint(straightLine(kAlbedo, lambda_nm), straightLine(kIndex, lambda_nm),
+                              alpha, absorbing ? straightLine(kDepth, lambda_nm) : 0.0);
+                    for (const auto& [wo, wi] : directions) {
+                        const double f = varying->eval(kAt, wo, wi, wl)[i];
+                        const double expected =
+                            fixed->eval(kAt, wo, wi, SampledWavelengths::fixed(lambda_nm))[0];
+                        if (!(expected > 0)) continue;
+                        ++compared;
+                        worst = std::max(worst, std::abs(f - expected) / expected);
+                        lowest = std::min(lowest, f / expected);
+                        highest = std::max(highest, f / expected);
+                    }
                 }
             }
             INFO("alpha " << alpha << (absorbing ? ", absorbing" : ", clear")
-                          << ": f / expected in [" << lowest << ", " << highest << "]");
+                          << ": f / expected in [" << lowest << ", " << highest << "] over "
+                          << compared << " lanes, worst relative error " << worst);
+            CHECK(compared > 500);
             CHECK(worst < 1e-4);
         }
     }

@@ -135,32 +135,63 @@ TEST_CASE("writePng: a missing folder or a bad image is an IoError naming the fi
     fs::remove_all(dir);
 }
 
+namespace {
+
+// A file size limit for this process (RLIMIT_FSIZE) with SIGXFSZ ignored, so that a write past
+// it fails with EFBIG instead of killing the process; both restored however the scope ends.
+class FileSizeLimit {
+  public:
+    explicit FileSizeLimit(rlim_t bytes) {
+        ok_ = getrlimit(RLIMIT_FSIZE, &before_) == 0;
+        previous_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+        rlimit limited = before_;
+        limited.rlim_cur = bytes;
+        ok_ = ok_ && setrlimit(RLIMIT_FSIZE, &limited) == 0;
+    }
+    ~FileSizeLimit() {
+        setrlimit(RLIMIT_FSIZE, &before_);
+        std::signal(SIGXFSZ, previous_handler_);
+    }
+    FileSizeLimit(const FileSizeLimit&) = delete;
+    FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+    bool ok() const { return ok_; }
+
+  private:
+    rlimit before_{};
+    void (*previous_handler_)(int) = SIG_DFL;
+    bool ok_ = false;
+};
+
+}  // namespace
+
 TEST_CASE("writePng: a write that fails partway names the file and the system's reason, no file",
           "[io]") {
-    // A file size limit (RLIMIT_FSIZE, with SIGXFSZ ignored) makes fwrite fail with EFBIG once
-    // the PNG passes 4 KiB, as a full disk would with ENOSPC: libpng says only "Write Error".
+    // A 4 KiB file size limit makes fwrite fail with EFBIG, as a full disk would with ENOSPC,
+    // where libpng says only "Write Error". The image is 3 MiB of pseudo-random bytes (PNG cannot
+    // compress them), more than any stdio buffer, so the failure comes while the rows are being
+    // written, not at the final flush. Nothing is asserted while the limit holds: Catch2's own
+    // output to a file would fail too.
     const fs::path dir = scratchDir() / "limited";
     fs::create_directories(dir);
     const fs::path path = dir / "big.png";
-    rlimit before{};
-    REQUIRE(getrlimit(RLIMIT_FSIZE, &before) == 0);
-    void (*previous)(int) = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limited = before;
-    limited.rlim_cur = 4096;
-    REQUIRE(setrlimit(RLIMIT_FSIZE, &limited) == 0);
-    Rgb8Image noise = pattern(256, 256);  // 192 KiB of pseudo-random bytes: incompressible
+    Rgb8Image noise = pattern(1024, 1024);
     uint32_t state = 12345;
     for (std::uint8_t& byte : noise.rgb)
         byte = static_cast<std::uint8_t>((state = state * 1664525u + 1013904223u) >> 24);
     std::string message;
-    try {
-        writePng(path.string(), noise);
-    } catch (const IoError& e) {
-        message = e.what();
+    bool limited = false;
+    {
+        const FileSizeLimit limit(4096);
+        limited = limit.ok();
+        try {
+            if (limited) writePng(path.string(), noise);
+        } catch (const IoError& e) {
+            message = e.what();
+        }
     }
-    setrlimit(RLIMIT_FSIZE, &before);
-    std::signal(SIGXFSZ, previous);
-    CHECK_THAT(message, Catch::Contains("big.png") && Catch::Contains(std::strerror(EFBIG)));
+    REQUIRE(limited);
+    CHECK_THAT(message, Catch::Contains("big.png") && Catch::Contains("Write Error") &&
+                            Catch::Contains(std::strerror(EFBIG)));
     CHECK(fs::is_empty(dir));
     fs::remove_all(dir);
 }

@@ -82,16 +82,29 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
                       Approx(s.pdf).epsilon(1e-6));
                 if (id == ids[1]) {
                     // The unit square in the plane y = 1: by area, pdf = d^2 / (A |cos theta_l|).
-                    const double by_area = s.distance * s.distance / std::abs(s.wi.y);
-                    if (how == LightSampling::Economical) CHECK(s.pdf == Approx(by_area));
+                    const double pdf_by_area_per_sr = s.distance * s.distance / std::abs(s.wi.y);
+                    if (how == LightSampling::Economical)
+                        CHECK(s.pdf == Approx(pdf_by_area_per_sr));
                     rect_pdf_low = std::min(rect_pdf_low, s.pdf);
                     rect_pdf_high = std::max(rect_pdf_high, s.pdf);
                 }
                 ++checked;
             }
             CHECK(checked > 100);
-            if (id == ids[1] && how == LightSampling::SolidAngle)
-                CHECK(rect_pdf_high == Approx(rect_pdf_low).epsilon(1e-9));
+            if (id == ids[1] && how == LightSampling::SolidAngle) {
+                // 1 / Omega of the square x in [-2, -1], z in [-1, 0] at h = 1.5 from ref, by the
+                // corner formula Omega = sum +-atan(a b / (h sqrt(a^2 + b^2 + h^2))) over the
+                // corners (a, b) relative to ref's foot on the plane.
+                const double h = 1.5;
+                auto corner = [&](double a, double b) {
+                    return std::atan(a * b / (h * std::sqrt(a * a + b * b + h * h)));
+                };
+                const double x1 = -2.1, x2 = -1.1, z1 = -1.2, z2 = -0.2;
+                const double omega_sr =
+                    corner(x2, z2) - corner(x1, z2) - corner(x2, z1) + corner(x1, z1);
+                CHECK(rect_pdf_low == Approx(1.0 / omega_sr).epsilon(1e-9));
+                CHECK(rect_pdf_high == Approx(1.0 / omega_sr).epsilon(1e-9));
+            }
         }
     SECTION("sphere: the far side of an outside sphere has density 0, an inside sphere uses area") {
         auto sphere = makeSphere({0, 2, 0}, 0.5, false);
