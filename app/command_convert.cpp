@@ -36,8 +36,9 @@ struct ConvertCommand {
     std::string colorspace, display, view, layer;
     std::string sensor;  // sensor JSON input: which grid
     double exposure_EV = 0.0;
-    std::string scale,
-        quantity = "luminance";  // scale default: log for images, linear for lux maps
+    std::string scale;  // default: log for images, linear for lux maps
+    // Default (empty): luminance for an EXR, illuminance for a sensor JSON.
+    std::string quantity;
     double max = 0.0, min = 0.0;
 };
 
@@ -97,12 +98,18 @@ const GridQuantity* gridQuantity(const std::string& name) {
 
 // A sensor JSON in, a lux map (or a map of any quantity of kGridQuantities) out:
 // `candela convert out.sensors.json --to falsecolor --quantity melanopic_edi [--sensor NAME]
-// -o floor.png`. The default quantity, luminance, is an irradiance grid's illuminance.
+// -o floor.png`. The default quantity is illuminance.
 int runLuxMap(const ConvertCommand& cmd) {
     if (cmd.to != "falsecolor")
         throw InputError(cmd.input + ": a sensor JSON converts only --to falsecolor (a lux map)");
+    // Grids are irradiance sensors (SPEC.md section 3): they hold no radiance to map as luminance.
+    if (cmd.quantity == "luminance")
+        throw InputError(cmd.input +
+                         ": --quantity luminance: a sensor grid measures irradiance, not "
+                         "radiance; map it as illuminance (the default), irradiance, "
+                         "melanopic_edi, ppfd or scotopic");
     const GridQuantity& quantity =
-        cmd.quantity == "luminance" ? kGridQuantities[0] : *gridQuantity(cmd.quantity);
+        cmd.quantity.empty() ? kGridQuantities[0] : *gridQuantity(cmd.quantity);
     if (extensionOf(cmd.output) != ".png")
         throw InputError(cmd.output + ": --to falsecolor writes a PNG; give -o NAME.png");
     std::ifstream in(cmd.input);
@@ -148,14 +155,14 @@ int runConvert(const ConvertCommand& cmd) {
             "--quantity mesopic: mesopic luminance (CIE 191 MES2) is the luminance of an "
             "adaptation field, reported by radiance sensors as mesopic_luminance_cd_m2; an "
             "irradiance grid or a camera image has no radiance to adapt to");
-    if (cmd.quantity != "luminance" && !gridQuantity(cmd.quantity))
+    if (!cmd.quantity.empty() && cmd.quantity != "luminance" && !gridQuantity(cmd.quantity))
         throw InputError("--quantity: unknown quantity \"" + cmd.quantity +
                          "\" (known: " + knownQuantities() + ")");
     if (extensionOf(cmd.input) == ".json") return runLuxMap(cmd);
     // A spectral EXR holds radiance (S0, W/m2/sr/nm): its photometric map is luminance. Illuminance
     // and irradiance maps (and the section 6 quantities) come from sensor grids (a sensor JSON),
     // never from a camera image.
-    if (cmd.quantity != "luminance")
+    if (!cmd.quantity.empty() && cmd.quantity != "luminance")
         throw InputError(
             "--quantity " + cmd.quantity + " maps a sensor grid: give the sensor JSON " +
             "(e.g. out.sensors.json) as IN; a spectral EXR holds radiance, mapped as luminance");

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "bench_args.h"
 #include "picture_io/spectral_exr.h"
@@ -127,15 +128,17 @@ int main(int argc, char** argv) {
     std::printf("  light (checks + sampling tables):   %.3f s\n", seconds(t));
 
     for (const std::string& file : {exr, hdr})
-        for (const char* amount : {R"("radiance": {"value": 1000, "unit": "cd/m2"})",
-                                   R"("illuminance": {"value": 20000, "unit": "lx"})"}) {
+        for (const auto& [quantity, amount] :
+             {std::pair<const char*, const char*>{
+                  "radiance", R"("radiance": {"value": 1000, "unit": "cd/m2"})"},
+              {"illuminance", R"("illuminance": {"value": 20000, "unit": "lx"})"}}) {
             const std::string text =
                 R"({"format": "candela/1", "lights": [{"type": "environment", "file": ")" + file +
                 "\", " + amount + "}]}";
             t = Clock::now();
             const LoadedScene s = loadSceneFromText(text, "bench.json", dir.string());
-            std::printf("whole scene load, %s, %.11s: %.3f s\n", fs::path(file).extension().c_str(),
-                        amount + 1, seconds(t));
+            std::printf("whole scene load, %s, %s: %.3f s\n", fs::path(file).extension().c_str(),
+                        quantity, seconds(t));
         }
 
     const WavelengthSampler ws(360, 830, 4);

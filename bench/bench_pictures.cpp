@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -67,9 +68,19 @@ int main(int argc, char** argv) {
             bench::badArgument(argv[i], "unknown option (bench_pictures FOLDER [--repeat N])");
     }
 
-    const SpectralImage image = readSpectralExr((dir / "cornell.exr").string());
-    std::ifstream sensors_in(dir / "cornell.sensors.json");
-    const nlohmann::json sensors = nlohmann::json::parse(sensors_in);
+    SpectralImage image;
+    nlohmann::json sensors;
+    try {
+        image = readSpectralExr((dir / "cornell.exr").string());
+        const std::filesystem::path sensors_path = dir / "cornell.sensors.json";
+        std::ifstream sensors_in(sensors_path);
+        if (!sensors_in) throw std::runtime_error(sensors_path.string() + ": cannot open");
+        sensors = nlohmann::json::parse(sensors_in);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_pictures: %s (render data/scenes/cornell.json first)\n",
+                     e.what());
+        return 2;
+    }
 
     Rgb8Image picture, falsecolor, luxmap;
     const double picture_ms = medianMs(repeat, [&] {

@@ -299,6 +299,9 @@ TEST_CASE("convert bad input: an unknown or missing quantity exits 2 naming it",
          {"mesopic", "radiance sensors"}},
         {"convert old.sensors.json --to falsecolor --quantity melanopic_edi -o out.png",
          {"old.sensors.json", "\"melanopic_edi_lx\""}},
+        // Asked for by name, luminance of an irradiance grid is refused, not drawn as lux.
+        {"convert new.sensors.json --to falsecolor --quantity luminance -o out.png",
+         {"new.sensors.json", "--quantity luminance", "irradiance, not radiance"}},
     };
     for (const Case& c : cases) {
         const Run r = cli(c.args, dir);
