@@ -53,12 +53,13 @@ std::map<std::string, std::string> runIdentity(const LoadedScene& s, const RunOv
     id["spp"] = std::to_string(spp);
     id["seed"] = std::to_string(effectiveSeed(s, run));
     id["sampler"] = s.sampler == SamplerKind::Sobol ? "sobol" : "independent";
-    // "auto" names the bounce its area samples start at, so a change of that rule refuses too.
-    id["light_sampling"] = s.behind_diffuse == LightSampling::SolidAngle
-                               ? std::string(lightSamplingName(s.behind_diffuse))
-                               : std::string(lightSamplingName(s.behind_diffuse)) +
-                                     ", area from bounce " +
-                                     std::to_string(pathSettings(s).behind_diffuse_bounces);
+    // "auto" names its strategies and the bounce the plain area samples start at, so a change of
+    // that rule refuses too.
+    id["light_sampling"] =
+        s.behind_diffuse == LightSampling::SolidAngle
+            ? std::string(lightSamplingName(s.behind_diffuse))
+            : std::string(lightSamplingName(s.behind_diffuse)) + ", product before bounce " +
+                  std::to_string(pathSettings(s).behind_diffuse_bounces) + ", area from it";
     id["max_depth"] = std::to_string(s.max_depth);
     id["wavelengths_per_sample"] = std::to_string(s.spectral.wavelengths_per_sample);
     id["wavelength_range_nm"] = number(s.spectral.min_nm) + "-" + number(s.spectral.max_nm);

@@ -40,6 +40,7 @@
 //   that one bounce alone, and get 1.39-1.47x the efficiency; the Cornell box sensors
 //   0.97-0.985x and its camera 0.98-1.01x. Solid angle at every vertex: the same 1.47x on the
 //   floor sensors, 0.86x on the Cornell box sensors.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -75,11 +76,21 @@ class Rectangle final : public Shape {
         return {origin_ + edge_u_ * u1 + edge_v_ * u2, normal_, 1.0 / area_m2_};
     }
 
-    ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2,
+    ShapeSample sampleSolidAngle(const Vec3& ref, const Vec3& ref_normal, double u1, double u2,
                                  LightSampling how) const override {
-        if (!right_angled_ || small(ref, how)) return Shape::sampleSolidAngle(ref, u1, u2, how);
+        if (how == LightSampling::Product && right_angled_ && small(ref)) {
+            double w[4];
+            cornerWeights(ref, ref_normal, w);
+            // The bilinear density's marginal in t, then s given t: each linear in its variable.
+            const double t = sampleLinear(u2, w[0] + w[1], w[2] + w[3]);
+            const double s = sampleLinear(u1, (1 - t) * w[0] + t * w[2], (1 - t) * w[1] + t * w[3]);
+            const Vec3 p = origin_ + edge_u_ * s + edge_v_ * t;
+            return {p, normal_, bilinearPdf(s, t, w) / area_m2_ * areaToSolidAngle(ref, p)};
+        }
+        if (!right_angled_ || (how == LightSampling::Economical && small(ref)))
+            return Shape::sampleSolidAngle(ref, ref_normal, u1, u2, how);
         const SphericalRectangle sr = spherical(ref);
-        if (!useSolidAngle(sr)) return Shape::sampleSolidAngle(ref, u1, u2, how);
+        if (!useSolidAngle(sr)) return Shape::sampleSolidAngle(ref, ref_normal, u1, u2, how);
         double s = 0, t = 0;
         sr.sample(u1, u2, &s, &t);
         // The point from the rectangle's own parameters, exactly as sampleArea builds it, so it
@@ -87,11 +98,20 @@ class Rectangle final : public Shape {
         return {origin_ + edge_u_ * s + edge_v_ * t, normal_, 1.0 / sr.solidAngle_sr()};
     }
 
-    double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n,
+    double pdfSolidAngle(const Vec3& ref, const Vec3& ref_normal, const Vec3& p, const Vec3& n,
                          LightSampling how) const override {
-        if (!right_angled_ || small(ref, how)) return Shape::pdfSolidAngle(ref, p, n, how);
+        if (how == LightSampling::Product && right_angled_ && small(ref)) {
+            double w[4];
+            cornerWeights(ref, ref_normal, w);
+            const Vec3 q = p - origin_;
+            const double s = std::clamp(dot(q, u_hat_) / len_u_m_, 0.0, 1.0);
+            const double t = std::clamp(dot(q, v_hat_) / len_v_m_, 0.0, 1.0);
+            return bilinearPdf(s, t, w) / area_m2_ * areaToSolidAngle(ref, p);
+        }
+        if (!right_angled_ || (how == LightSampling::Economical && small(ref)))
+            return Shape::pdfSolidAngle(ref, ref_normal, p, n, how);
         const SphericalRectangle sr = spherical(ref);
-        if (!useSolidAngle(sr)) return Shape::pdfSolidAngle(ref, p, n, how);
+        if (!useSolidAngle(sr)) return Shape::pdfSolidAngle(ref, ref_normal, p, n, how);
         return 1.0 / sr.solidAngle_sr();  // uniform over the rectangle's directions, either side
     }
 
@@ -113,14 +133,50 @@ class Rectangle final : public Shape {
     // comment. The sampling map's angles carry absolute errors of a few 1e-16 rad, 1e-9 of
     // Omega here.
     static constexpr double kMinSolidAngle_sr = 1e-6;
-    // LightSampling::Economical samples by area where the half-diagonal is below this fraction
-    // of ref's distance from the plane (see the file comment).
+    // LightSampling::Economical and Product sample by area where the half-diagonal is below this
+    // fraction of ref's distance from the plane (see the file comment).
     static constexpr double kAreaSamplingBelow = 0.5;
+    // Product: the receiver's cosine at a corner is taken as at least this, so that the density
+    // stays positive over the whole rectangle (light from below the horizon is zero anyway, and
+    // the shading normal may see a little of it).
+    static constexpr double kMinReceiverCos = 0.01;
 
-    bool small(const Vec3& ref, LightSampling how) const {
-        if (how != LightSampling::Economical) return false;
+    bool small(const Vec3& ref) const {
         const double h = dot(ref - origin_, normal_);
         return half_diagonal2_m2_ < kAreaSamplingBelow * kAreaSamplingBelow * h * h;
+    }
+
+    // Product's weights at the corners (s, t) = (0, 0), (1, 0), (0, 1), (1, 1): the irradiance
+    // integrand's geometric factor per unit area, max(cos_r, 0.01) cos_l / d^2, with cos_r about
+    // ref_normal and cos_l about the rectangle's normal (all positive: ref is off the plane).
+    void cornerWeights(const Vec3& ref, const Vec3& ref_normal, double w[4]) const {
+        const Vec3 corners[4] = {origin_, origin_ + edge_u_, origin_ + edge_v_,
+                                 origin_ + edge_u_ + edge_v_};
+        for (int i = 0; i < 4; ++i) {
+            const Vec3 d = corners[i] - ref;
+            const double d2 = dot(d, d), inverse_d = 1.0 / std::sqrt(d2);
+            const double cos_r = std::max(kMinReceiverCos, dot(ref_normal, d) * inverse_d);
+            w[i] = cos_r * std::abs(dot(normal_, d)) * inverse_d / d2;
+        }
+    }
+    // x in [0, 1) with density proportional to a (1 - x) + b x (a, b >= 0, not both 0): the root
+    // in [0, 1] of its CDF, a x + (b - a) x^2 / 2 = u (a + b) / 2, written without the
+    // cancellation of the textbook root when a and b are close.
+    static double sampleLinear(double u, double a, double b) {
+        const double x = u * (a + b) / (a + std::sqrt(a * a + u * (b * b - a * a)));
+        return std::min(x, std::nextafter(1.0, 0.0));
+    }
+    // The bilinear density through the corner weights on [0, 1]^2 (mean 1).
+    static double bilinearPdf(double s, double t, const double w[4]) {
+        const double value =
+            (1 - s) * (1 - t) * w[0] + s * (1 - t) * w[1] + (1 - s) * t * w[2] + s * t * w[3];
+        return 4.0 * value / (w[0] + w[1] + w[2] + w[3]);
+    }
+    // d^2 / |cos theta_light| at p seen from ref (ref off the plane, so both are positive).
+    double areaToSolidAngle(const Vec3& ref, const Vec3& p) const {
+        const Vec3 d = p - ref;
+        const double d2 = dot(d, d);
+        return d2 * std::sqrt(d2) / std::abs(dot(normal_, d));
     }
 
     SphericalRectangle spherical(const Vec3& ref) const {

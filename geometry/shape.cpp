@@ -21,13 +21,15 @@ double areaToSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n) {
 
 }  // namespace
 
-ShapeSample Shape::sampleSolidAngle(const Vec3& ref, double u1, double u2, LightSampling) const {
+ShapeSample Shape::sampleSolidAngle(const Vec3& ref, const Vec3&, double u1, double u2,
+                                    LightSampling) const {
     ShapeSample s = sampleArea(u1, u2);
     s.pdf *= areaToSolidAngle(ref, s.point, s.normal);  // 1/m2 * m2/sr = 1/sr
     return s;
 }
 
-double Shape::pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n, LightSampling) const {
+double Shape::pdfSolidAngle(const Vec3& ref, const Vec3&, const Vec3& p, const Vec3& n,
+                            LightSampling) const {
     return areaToSolidAngle(ref, p, n) / area_m2();
 }
 

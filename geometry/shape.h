@@ -3,14 +3,16 @@
 // Each shape is turned into Embree geometry by EmbreeScene and can be sampled for light
 // sampling:
 //   sampleArea(u1, u2)   -> a point uniformly distributed by area, pdf_area = 1 / area_m2;
-//   sampleSolidAngle(ref, u1, u2) -> a point as seen from `ref`, with its pdf per steradian
+//   sampleSolidAngle(ref, ref_normal, u1, u2) -> a point as seen from `ref`, with its pdf per
+//                           steradian
 //                           (spheres sample the visible cone, right-angled rectangles their
 //                           spherical rectangle uniformly, pdf = 1 / Omega (Urena et al. 2013);
 //                           other shapes, and those two in degenerate views, convert the area
 //                           pdf: pdf_sr = pdf_area * d^2 / |cos theta_light|).
-// pdfSolidAngle(ref, p, n) is the density sampleSolidAngle gives to the point p: for a sphere seen
-// from outside that is the cone pdf on the visible side and 0 on the far side; summed over all
-// crossings of a ray from ref it integrates to 1 over directions (tests/geometry/test_shapes.cpp).
+// pdfSolidAngle(ref, ref_normal, p, n) is the density sampleSolidAngle gives to the point p: for a
+// sphere seen from outside that is the cone pdf on the visible side and 0 on the far side; summed
+// over all crossings of a ray from ref it integrates to 1 over directions
+// (tests/geometry/test_shapes.cpp).
 // Zero-area triangles are dropped by makeMesh, so prim ids index TriangleMesh::indices of the
 // shape's own triangles(), not necessarily the mesh passed in.
 // Normals face outward (sphere), along edge_u x edge_v (rectangle), along `normal` (disk), or by
@@ -35,7 +37,13 @@ namespace candela {
 //   half-diagonal is below half its distance from the plane), solid angle elsewhere. For vertices
 //   behind two or more diffuse bounces, where the path's other dimensions decide the noise and
 //   the cheaper sample wins (transport/path_tracer.cpp; measured in geometry/rectangle.cpp).
-enum class LightSampling { SolidAngle, Economical };
+// - Product: where a rectangle is small seen from the point (as for Economical), by area with a
+//   density bilinear in the rectangle's parameters through the values of cos(theta) at `ref`
+//   (about `ref_normal`, floored at 0.01) times cos(theta_light) / d^2 at its four corners: nearly
+//   the whole irradiance integrand, at a fifth of a spherical rectangle's cost; solid angle
+//   elsewhere. For the camera's and sensors' own vertices and those one bounce in.
+// Only Product reads the receiving normal `ref_normal`; the other strategies ignore it.
+enum class LightSampling { SolidAngle, Economical, Product };
 
 struct ShapeSample {
     Vec3 point;
@@ -74,13 +82,13 @@ class Shape {
     virtual double area_m2() const = 0;
     virtual ShapeSample sampleArea(double u1, double u2) const = 0;
     // Default: area sampling converted to solid angle at `ref`. pdf 0 if the sample is edge-on.
-    virtual ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2,
-                                         LightSampling how) const;
-    // The pdf per sr that sampleSolidAngle(ref, ., ., how) would give for the point `p` with
-    // normal `n` on this shape, seen from `ref` (for multiple importance sampling of BSDF-sampled
-    // hits).
-    virtual double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n,
-                                 LightSampling how) const;
+    virtual ShapeSample sampleSolidAngle(const Vec3& ref, const Vec3& ref_normal, double u1,
+                                         double u2, LightSampling how) const;
+    // The pdf per sr that sampleSolidAngle(ref, ref_normal, ., ., how) would give for the point
+    // `p` with normal `n` on this shape, seen from `ref` (for multiple importance sampling of
+    // BSDF-sampled hits).
+    virtual double pdfSolidAngle(const Vec3& ref, const Vec3& ref_normal, const Vec3& p,
+                                 const Vec3& n, LightSampling how) const;
     // The unit geometric normal at a surface point given Embree's primitive id and barycentrics.
     virtual Vec3 normalAt(const Vec3& p, unsigned prim_id) const = 0;
     // The unit u tangent at a surface point (orthogonal to normalAt), the x axis of the shading

@@ -26,11 +26,11 @@ class Sphere final : public Shape {
     }
 
     // The visible cone either way (`how` is for rectangles): one sqrt and a sincos.
-    ShapeSample sampleSolidAngle(const Vec3& ref, double u1, double u2,
+    ShapeSample sampleSolidAngle(const Vec3& ref, const Vec3& ref_normal, double u1, double u2,
                                  LightSampling how) const override {
         double one_minus_cos_max = 0;
         if (!subtendedCone(ref, &one_minus_cos_max))
-            return Shape::sampleSolidAngle(ref, u1, u2, how);
+            return Shape::sampleSolidAngle(ref, ref_normal, u1, u2, how);
         const Vec3 to_center = center_ - ref;
         const double dist = length(to_center);
         const Frame frame = Frame::fromNormal(to_center / dist);
@@ -45,10 +45,11 @@ class Sphere final : public Shape {
         return {center_ + outward * radius_, oriented(outward), conePdf(one_minus_cos_max)};
     }
 
-    double pdfSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n,
+    double pdfSolidAngle(const Vec3& ref, const Vec3& ref_normal, const Vec3& p, const Vec3& n,
                          LightSampling how) const override {
         double one_minus_cos_max = 0;
-        if (!subtendedCone(ref, &one_minus_cos_max)) return Shape::pdfSolidAngle(ref, p, n, how);
+        if (!subtendedCone(ref, &one_minus_cos_max))
+            return Shape::pdfSolidAngle(ref, ref_normal, p, n, how);
         // The cone sampler only produces the near, visible side; the far side has density 0
         // (a small tolerance keeps points on the silhouette, where the two sides meet).
         const Vec3 outward = normalize(p - center_);

@@ -610,6 +610,8 @@ PathSettings pathSettings(const LoadedScene& s) {
     p.max_depth = s.max_depth;
     p.sampler = s.sampler;
     p.behind_diffuse = s.behind_diffuse;
+    // "solid_angle" is solid angle everywhere; "auto" keeps PathSettings' rule.
+    if (s.behind_diffuse == LightSampling::SolidAngle) p.before_diffuse = LightSampling::SolidAngle;
     return p;
 }
 

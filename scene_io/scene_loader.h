@@ -45,9 +45,9 @@ struct LoadedScene {
     int max_depth = 64;
     uint64_t seed = 0;
     SamplerKind sampler = SamplerKind::Sobol;  // "render": {"sampler": ...}
-    // "render": {"light_sampling": "auto" | "solid_angle"}: how vertices behind two or more
-    // diffuse bounces sample lights (PathSettings::behind_diffuse); the others sample in solid
-    // angle either way.
+    // "render": {"light_sampling": "auto" | "solid_angle"}: Economical here for "auto" (the rule
+    // of PathSettings: Product before two diffuse bounces, Economical behind), SolidAngle for
+    // solid angle at every vertex (pathSettings below sets both of PathSettings' fields).
     LightSampling behind_diffuse = LightSampling::Economical;
     std::optional<CameraSpec> camera;
     std::vector<SensorSpec> sensors;

@@ -86,13 +86,13 @@ SampledSpectrum AreaLight::emitted(const Vec3& n_light, const Vec3& w_out,
     return SampledSpectrum(0.0f);
 }
 
-LightSample AreaLight::sample(const Vec3& p, const Vec3&, const SampledWavelengths& wl, double u1,
+LightSample AreaLight::sample(const Vec3& p, const Vec3& n, const SampledWavelengths& wl, double u1,
                               double u2, LightSampling how) const {
     LightSample s;
     // Behind a one-sided flat emitter every direction to it leaves its back (emitted() would be
     // zero): skip the sampling, which is most of the cost.
     if (one_sided_plane_ && !(dot(p - plane_point_, plane_normal_) > 0)) return s;
-    const ShapeSample ss = shape_.sampleSolidAngle(p, u1, u2, how);
+    const ShapeSample ss = shape_.sampleSolidAngle(p, n, u1, u2, how);
     if (!(ss.pdf > 0)) return s;
     const Vec3 d = ss.point - p;
     const double dist = length(d);
@@ -104,9 +104,9 @@ LightSample AreaLight::sample(const Vec3& p, const Vec3&, const SampledWavelengt
     return s;
 }
 
-double AreaLight::pdf(const Vec3& ref, const Vec3& p_light, const Vec3& n_light,
-                      LightSampling how) const {
-    return shape_.pdfSolidAngle(ref, p_light, n_light, how);
+double AreaLight::pdf(const Vec3& ref, const Vec3& ref_normal, const Vec3& p_light,
+                      const Vec3& n_light, LightSampling how) const {
+    return shape_.pdfSolidAngle(ref, ref_normal, p_light, n_light, how);
 }
 
 }  // namespace candela

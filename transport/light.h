@@ -110,8 +110,10 @@ class AreaLight final : public Light {
     // Radiance leaving the surface point with geometric normal n_light toward direction w_out.
     SampledSpectrum emitted(const Vec3& n_light, const Vec3& w_out,
                             const SampledWavelengths& wl) const;
-    // pdf per sr that sample(ref, ., ., ., ., how) would choose the point (p_light, n_light).
-    double pdf(const Vec3& ref, const Vec3& p_light, const Vec3& n_light, LightSampling how) const;
+    // pdf per sr that sample(ref, ref_normal, ., ., ., how) would choose the point (p_light,
+    // n_light).
+    double pdf(const Vec3& ref, const Vec3& ref_normal, const Vec3& p_light, const Vec3& n_light,
+               LightSampling how) const;
     const Shape& shape() const { return shape_; }
 
   private:

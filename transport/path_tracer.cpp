@@ -86,7 +86,7 @@ PathTracer::PathTracer(const Scene& scene, const PathSettings& settings)
 
 LightSampling PathTracer::lightSamplingAt(int diffuse_bounces) const {
     return diffuse_bounces >= settings_.behind_diffuse_bounces ? settings_.behind_diffuse
-                                                               : LightSampling::SolidAngle;
+                                                               : settings_.before_diffuse;
 }
 
 PathTracer::Vertex PathTracer::makeVertex(const SurfaceHit& hit, const Material* material,
@@ -185,6 +185,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
     // pdf of the direction it sampled, and whether that was a delta lobe (then no MIS).
     bool have_prev = from != nullptr;
     Vec3 prev_p = from ? from->p : Vec3();
+    Vec3 prev_n = from ? from->shading.n : Vec3();
     double prev_pdf = from_pdf;
     bool prev_specular = from_specular;
     LightSampling prev_how = from_how;  // the light sampling at the previous vertex
@@ -224,8 +225,8 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
             if (!le.isZero()) {
                 const double w =
                     have_prev && !prev_specular
-                        ? powerHeuristic(prev_pdf,
-                                         entry.light->pdf(prev_p, hit.point, hit.normal, prev_how))
+                        ? powerHeuristic(prev_pdf, entry.light->pdf(prev_p, prev_n, hit.point,
+                                                                    hit.normal, prev_how))
                         : 1.0;
                 L += beta * le * static_cast<float>(w);
             }
@@ -288,6 +289,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
         ray = spawnRay(hit.point, hit.normal, wi_world, INFINITY);
         have_prev = true;
         prev_p = hit.point;
+        prev_n = vertex.shading.n;
         prev_pdf = bs.pdf;
         prev_specular = isSpecular(bs.flags);
         prev_how = how;

@@ -45,12 +45,16 @@ struct PathSettings {
     SamplerKind sampler = SamplerKind::Sobol;
     // How lights are sampled at vertices behind at least behind_diffuse_bounces (>= 1) diffuse
     // bounces (geometry/shape.h; a sensor's own point counts as one, so the first vertex a
-    // sensor's ray finds is one bounce in, a camera's second vertex too); the others sample in
-    // solid angle. Two bounces in, the path's other dimensions dominate the noise and the
-    // cheaper area samples of small lights win; before, solid angle wins or ties
-    // (geometry/rectangle.cpp has the measurements). SolidAngle everywhere is
+    // sensor's ray finds is one bounce in, a camera's second vertex too), and at the vertices
+    // before them (the camera's and sensors' own, those one bounce in, those reached through
+    // delta or glossy lobes only). Before, the light reaches the image or the sensor directly:
+    // Product (the receiver's cosine and the light's d^2 / cos in the density) or solid angle,
+    // whose flat integrands Sobol' points integrate fast. Two bounces in, the path's other
+    // dimensions dominate the noise and the cheaper plain area samples of small lights win
+    // (geometry/rectangle.cpp has the measurements). SolidAngle for both is
     // render.light_sampling "solid_angle".
     LightSampling behind_diffuse = LightSampling::Economical;
+    LightSampling before_diffuse = LightSampling::Product;
     int behind_diffuse_bounces = 2;
 };
 

@@ -451,10 +451,11 @@ TEST_CASE("measure bad input: --seed out of range", "[io]") {
 TEST_CASE("render.light_sampling: auto and solid_angle agree within their standard errors",
           "[io]") {
     // Sensors 1 m above a grey floor, facing it, under a 1 x 1 m panel 2 m up, beside a grey
-    // wall: the light they get comes off the floor and the wall. Vertices two diffuse bounces in
-    // (the sensor's own counts as one) sample the panel by area under "auto" where R / h < 0.5
-    // and by solid angle under "solid_angle": different estimators of one irradiance (the
-    // closed form is pinned in tests/transport/test_closed_forms.cpp, "light seen after a
+    // wall: the light they get comes off the floor and the wall. Under "auto" the vertices one
+    // diffuse bounce in (the sensor's own counts as one) sample the panel by Product and those
+    // two bounces in by plain area, where R / h < 0.5; under "solid_angle" all of them in solid
+    // angle: different estimators of one irradiance. Which vertex takes which strategy, and the
+    // closed form, are pinned in tests/transport/test_closed_forms.cpp ("light seen after a
     // diffuse bounce").
     TempDir dir;
     json scene = {
@@ -501,19 +502,6 @@ TEST_CASE("render.light_sampling: auto and solid_angle agree within their standa
         CHECK(std::abs(ea - es) < 4 * std::hypot(sa, ss));
         CHECK(ea != es);  // the setting reaches the renderer
         CHECK(sa < 0.01 * ea);
-    }
-    // Where the rule starts: with max_depth 2 only the vertices one bounce in (on the floor and
-    // the wall) sample the panel, in solid angle under either setting, so the two runs are the
-    // same to the bit; with max_depth 3 the vertices two bounces in sample it too, and differ.
-    scene["render"]["spp"] = 64;
-    for (const int depth : {2, 3}) {
-        scene["render"]["max_depth"] = depth;
-        scene["render"]["light_sampling"] = "auto";
-        const json at_auto = measure(dir, scene, "--threads 1");
-        scene["render"]["light_sampling"] = "solid_angle";
-        const json at_solid = measure(dir, scene, "--threads 1");
-        INFO("max_depth " << depth);
-        CHECK((at_auto["sensors"] == at_solid["sensors"]) == (depth == 2));
     }
 }
 

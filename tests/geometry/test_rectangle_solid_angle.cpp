@@ -23,6 +23,9 @@ using candela::test::Stats;
 
 namespace {
 
+// The receiving normal the shapes' sampling takes: only LightSampling::Product reads it.
+const Vec3 kAnyNormal(0, 0, 1);
+
 // A rectangle origin + s u + t v (u perpendicular to v) and a reference point, in the
 // rectangle's frame: x along u, y along v, h > 0 the distance of ref from the plane.
 struct View {
@@ -131,7 +134,9 @@ TEST_CASE("rectangle solid angle: Omega equals the closed forms", "[analytic]") 
             CHECK(sphericalOf(w).solidAngle_sr() == Approx(omega).epsilon(1e-8));
             if (!areaSampled(w, LightSampling::SolidAngle)) {  // and it is the rectangle's pdf
                 auto rect = shapeOf(w);
-                CHECK(1 / rect->sampleSolidAngle(w.ref, 0.5, 0.5, LightSampling::SolidAngle).pdf ==
+                CHECK(1 / rect->sampleSolidAngle(w.ref, kAnyNormal, 0.5, 0.5,
+                                                 LightSampling::SolidAngle)
+                              .pdf ==
                       Approx(omega).epsilon(1e-8));
             }
         }
@@ -158,7 +163,8 @@ TEST_CASE("rectangle solid angle: samples lie on the rectangle with pdf = pdfSol
         const Vec3 n = normalize(cross(w.u, w.v));
         for (int i = 0; i < 20000; ++i) {
             const double u1 = rng.uniform(), u2 = rng.uniform();
-            const ShapeSample s = rect->sampleSolidAngle(w.ref, u1, u2, LightSampling::SolidAngle);
+            const ShapeSample s =
+                rect->sampleSolidAngle(w.ref, kAnyNormal, u1, u2, LightSampling::SolidAngle);
             INFO(name << ", u = (" << u1 << ", " << u2 << ")");
             REQUIRE(std::isfinite(s.pdf));
             REQUIRE(s.pdf > 0);
@@ -166,17 +172,17 @@ TEST_CASE("rectangle solid angle: samples lie on the rectangle with pdf = pdfSol
             REQUIRE(std::abs(dot(q, n)) <= 1e-12 * (size + maxAbsComponent(w.origin)));
             const double sp = dot(q, w.u) / (w.lx * w.lx), tp = dot(q, w.v) / (w.ly * w.ly);
             REQUIRE((sp >= -1e-9 && sp <= 1 + 1e-9 && tp >= -1e-9 && tp <= 1 + 1e-9));
-            REQUIRE(rect->pdfSolidAngle(w.ref, s.point, s.normal, LightSampling::SolidAngle) ==
-                    s.pdf);
+            REQUIRE(rect->pdfSolidAngle(w.ref, kAnyNormal, s.point, s.normal,
+                                        LightSampling::SolidAngle) == s.pdf);
         }
     }
 }
 
 TEST_CASE("rectangle solid angle: the pdf integrates to 1 over the rectangle's directions",
           "[statistical]") {
-    // int pdfSolidAngle(ref, hit(w)) dw over the directions that hit the rectangle, estimated
-    // with directions from a defensive mixture independent of the sampler under test: half
-    // uniform in the cone bounding the rectangle (or the whole sphere when ref is close), half
+    // int pdfSolidAngle(ref, kAnyNormal, hit(w)) dw over the directions that hit the rectangle,
+    // estimated with directions from a defensive mixture independent of the sampler under test:
+    // half uniform in the cone bounding the rectangle (or the whole sphere when ref is close), half
     // toward points uniform by area on the rectangle grown by 20% (pdf d^2 / (cos A)); weight
     // 1 / mixture pdf (balance heuristic). Checked against 4 standard errors, error below 2%.
     const int n = 400000;
@@ -208,9 +214,10 @@ TEST_CASE("rectangle solid angle: the pdf integrates to 1 over the rectangle's d
                 0.5 * (in_cone ? uniformConePdf(cos_max) : 0.0) + 0.5 * areaDirPdf(dir);
             Vec3 p;
             const bool hit = hitRectangle(w, dir, &p);
-            s.add(hit && mix > 0
-                      ? rect->pdfSolidAngle(w.ref, p, normal, LightSampling::SolidAngle) / mix
-                      : 0.0);
+            s.add(hit && mix > 0 ? rect->pdfSolidAngle(w.ref, kAnyNormal, p, normal,
+                                                       LightSampling::SolidAngle) /
+                                       mix
+                                 : 0.0);
         }
         INFO(name << ": integral " << s.mean() << " +- " << s.stderr_());
         if (std::getenv("CANDELA_TEST_VERBOSE")) {
@@ -318,8 +325,8 @@ TEST_CASE("rectangle solid angle: the rectangle's samples follow its own strateg
             Rng rng(seed++);
             const candela::test::ChiSquare chi = chiSquareOnGrid(
                 cellProbabilities(w, grid, area), grid, n, [&](double* s, double* t) {
-                    const ShapeSample ss =
-                        rect->sampleSolidAngle(w.ref, rng.uniform(), rng.uniform(), how);
+                    const ShapeSample ss = rect->sampleSolidAngle(w.ref, kAnyNormal, rng.uniform(),
+                                                                  rng.uniform(), how);
                     const Vec3 q = ss.point - w.origin;
                     *s = dot(q, w.u) / (w.lx * w.lx);
                     *t = dot(q, w.v) / (w.ly * w.ly);
@@ -334,6 +341,89 @@ TEST_CASE("rectangle solid angle: the rectangle's samples follow its own strateg
         }
     CHECK(by_area >= 2);  // both strategies were exercised
     CHECK(by_area <= cases - 2);
+}
+
+TEST_CASE("rectangle Product: samples follow the bilinear density of the corner weights",
+          "[statistical]") {
+    // LightSampling::Product where the half-diagonal is below half the distance from the plane:
+    // by area with density 4 b(s, t) / sum(w) on the rectangle's parameters, b the bilinear
+    // interpolation of the corner weights w = max(0.01, cos_r) cos_l / d^2 (cos_r about the
+    // receiving normal). The test writes w and the cells' integrals of b out on its own, runs a
+    // chi-square test of the samples over a 12 x 12 grid, and checks each sample's pdf per sr
+    // against b, d^2 / cos_l and pdfSolidAngle. Receivers facing the light, tilted 60 degrees,
+    // and nearly edge-on, where two corners are below the horizon (the 0.01 floor).
+    struct Case {
+        const char* name;
+        Vec3 ref, normal;
+    };
+    const Vec3 o(-0.5, -0.5, 0), eu(1, 0, 0), ev(0, 1, 0);  // the unit square, normal +z
+    const Case cases[] = {
+        {"facing it, R / h = 0.471", {0.3, -0.2, 1.5}, {0, 0, -1}},
+        {"tilted 60 degrees, off-axis", {1.2, 0.4, 2.0}, normalize(Vec3(-std::sqrt(3.0), 0, -1))},
+        {"nearly edge-on: corners below the horizon", {0.1, 0.2, 1.6}, normalize(Vec3(1, 0, -0.1))},
+    };
+    auto rect = makeRectangle(o, eu, ev);
+    const int grid = 12, n = 240000;
+    uint64_t seed = 500;
+    for (const Case& c : cases) {
+        double w[4];
+        const Vec3 corners[4] = {o, o + eu, o + ev, o + eu + ev};
+        for (int i = 0; i < 4; ++i) {
+            const Vec3 d = corners[i] - c.ref;
+            const double r = length(d);
+            w[i] = std::max(0.01, dot(c.normal, d) / r) * std::abs(d.z) / (r * r * r);
+        }
+        const double sum_w = w[0] + w[1] + w[2] + w[3];
+        auto bilinear = [&](double s, double t) {
+            return 4 *
+                   ((1 - s) * (1 - t) * w[0] + s * (1 - t) * w[1] + (1 - s) * t * w[2] +
+                    s * t * w[3]) /
+                   sum_w;
+        };
+        // int (1 - x) dx and int x dx over [a, b].
+        auto down = [](double a, double b) { return (b - a) - (b * b - a * a) / 2; };
+        auto up = [](double a, double b) { return (b * b - a * a) / 2; };
+        std::vector<double> expected(grid * grid);
+        for (int i = 0; i < grid; ++i)
+            for (int j = 0; j < grid; ++j) {
+                const double s0 = double(i) / grid, s1 = double(i + 1) / grid;
+                const double t0 = double(j) / grid, t1 = double(j + 1) / grid;
+                expected[i * grid + j] =
+                    4 *
+                    (down(s0, s1) * down(t0, t1) * w[0] + up(s0, s1) * down(t0, t1) * w[1] +
+                     down(s0, s1) * up(t0, t1) * w[2] + up(s0, s1) * up(t0, t1) * w[3]) /
+                    sum_w;
+            }
+        Rng rng(seed++);
+        double worst_pdf = 0;
+        const candela::test::ChiSquare chi =
+            chiSquareOnGrid(expected, grid, n, [&](double* sp, double* tp) {
+                const ShapeSample ss = rect->sampleSolidAngle(
+                    c.ref, c.normal, rng.uniform(), rng.uniform(), LightSampling::Product);
+                *sp = ss.point.x - o.x;
+                *tp = ss.point.y - o.y;
+                const Vec3 d = ss.point - c.ref;
+                const double d2 = dot(d, d);
+                const double pdf_sr = bilinear(*sp, *tp) * d2 / (std::abs(d.z) / std::sqrt(d2));
+                worst_pdf = std::max(worst_pdf, std::abs(ss.pdf - pdf_sr) / pdf_sr);
+                const double again = rect->pdfSolidAngle(c.ref, c.normal, ss.point, ss.normal,
+                                                         LightSampling::Product);
+                worst_pdf = std::max(worst_pdf, std::abs(again - pdf_sr) / pdf_sr);
+            });
+        INFO(c.name << ": chi2 " << chi.statistic << " dof " << chi.dof << " p " << chi.p_value
+                    << ", worst pdf error " << worst_pdf);
+        CHECK(chi.p_value > 1e-3);
+        CHECK(worst_pdf < 1e-9);
+    }
+    {  // Not small seen from ref (R / h = 0.544): uniform in solid angle.
+        const Vec3 ref(0.3, -0.2, 1.3);
+        const double omega = omegaClosedForm(-0.8, 0.2, -0.3, 0.7, 1.3);
+        const ShapeSample ss =
+            rect->sampleSolidAngle(ref, {0, 0, -1}, 0.3, 0.8, LightSampling::Product);
+        CHECK(ss.pdf == Approx(1 / omega).epsilon(1e-9));
+        CHECK(rect->pdfSolidAngle(ref, {0, 0, -1}, {0.1, 0.1, 0}, {0, 0, 1},
+                                  LightSampling::Product) == Approx(1 / omega).epsilon(1e-9));
+    }
 }
 
 TEST_CASE("rectangle solid angle: the corner closed form agrees with quadrature", "[analytic]") {
@@ -357,20 +447,20 @@ TEST_CASE("rectangle solid angle: the strategy is chosen from ref and the shape 
     auto rect = makeRectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
     SECTION("ref in the plane: area sampling, pdf 0 (edge-on)") {
         const ShapeSample s =
-            rect->sampleSolidAngle({3, 0.5, 0}, 0.2, 0.9, LightSampling::SolidAngle);
+            rect->sampleSolidAngle({3, 0.5, 0}, kAnyNormal, 0.2, 0.9, LightSampling::SolidAngle);
         CHECK(s.pdf == 0.0);
-        CHECK(rect->pdfSolidAngle({3, 0.5, 0}, {0.5, 0.5, 0}, {0, 0, 1},
+        CHECK(rect->pdfSolidAngle({3, 0.5, 0}, kAnyNormal, {0.5, 0.5, 0}, {0, 0, 1},
                                   LightSampling::SolidAngle) == 0.0);
     }
     SECTION("Economical, small seen from ref (half-diagonal < h / 2): area, d^2 / (cos A)") {
         // The unit square's half-diagonal is 0.7071: h = 1.5 is below the switch, 1.3 above.
         const LightSampling economical = LightSampling::Economical;
         const Vec3 below(0.3, 0.6, 1.5), above(0.3, 0.6, 1.3);
-        const ShapeSample s = rect->sampleSolidAngle(below, 0.25, 0.75, economical);
+        const ShapeSample s = rect->sampleSolidAngle(below, kAnyNormal, 0.25, 0.75, economical);
         const Vec3 d = s.point - below;
         const double area_pdf = lengthSquared(d) / (std::abs(d.z) / length(d));
         CHECK(s.pdf == Approx(area_pdf).epsilon(1e-12));
-        CHECK(rect->pdfSolidAngle(below, s.point, s.normal, economical) ==
+        CHECK(rect->pdfSolidAngle(below, kAnyNormal, s.point, s.normal, economical) ==
               Approx(s.pdf).epsilon(1e-12));
         CHECK(s.point.x == Approx(0.25));  // the area map: origin + u1 edge_u + u2 edge_v
         // Omega of [0,1]^2 at height h from above the point (x, y): inclusion-exclusion.
@@ -378,51 +468,60 @@ TEST_CASE("rectangle solid angle: the strategy is chosen from ref and the shape 
             return cornerOmega(0.7, 0.4, h) + cornerOmega(0.3, 0.4, h) + cornerOmega(0.7, 0.6, h) +
                    cornerOmega(0.3, 0.6, h);
         };
-        CHECK(1 / rect->sampleSolidAngle(above, 0.25, 0.75, economical).pdf ==
+        CHECK(1 / rect->sampleSolidAngle(above, kAnyNormal, 0.25, 0.75, economical).pdf ==
               Approx(omegaAt(1.3)).epsilon(1e-9));
-        CHECK(1 / rect->pdfSolidAngle(above, {0.5, 0.5, 0}, {0, 0, 1}, economical) ==
+        CHECK(1 / rect->pdfSolidAngle(above, kAnyNormal, {0.5, 0.5, 0}, {0, 0, 1}, economical) ==
               Approx(omegaAt(1.3)).epsilon(1e-9));
         // SolidAngle (the default) keeps the solid angle however small: R / h = 0.07 here.
         const Vec3 far(0.3, 0.6, 10);
-        CHECK(1 / rect->sampleSolidAngle(far, 0.25, 0.75, LightSampling::SolidAngle).pdf ==
+        CHECK(1 / rect->sampleSolidAngle(far, kAnyNormal, 0.25, 0.75, LightSampling::SolidAngle)
+                      .pdf ==
               Approx(omegaAt(10)).epsilon(1e-9));
-        CHECK(1 / rect->pdfSolidAngle(far, {0.5, 0.5, 0}, {0, 0, 1}, LightSampling::SolidAngle) ==
+        CHECK(1 / rect->pdfSolidAngle(far, kAnyNormal, {0.5, 0.5, 0}, {0, 0, 1},
+                                      LightSampling::SolidAngle) ==
               Approx(omegaAt(10)).epsilon(1e-9));
-        CHECK(1 / rect->sampleSolidAngle(below, 0.25, 0.75, LightSampling::SolidAngle).pdf ==
+        CHECK(1 / rect->sampleSolidAngle(below, kAnyNormal, 0.25, 0.75, LightSampling::SolidAngle)
+                      .pdf ==
               Approx(omegaAt(1.5)).epsilon(1e-9));
     }
     SECTION("Omega below 1e-6 sr though not small by R / h (grazing, 1 km away): area sampling") {
         const Vec3 ref(1000, 0.5, 1e-3);  // h = 1 mm: R / h = 707, Omega ~ 1e-15 sr
-        const ShapeSample s = rect->sampleSolidAngle(ref, 0.5, 0.5, LightSampling::SolidAngle);
+        const ShapeSample s =
+            rect->sampleSolidAngle(ref, kAnyNormal, 0.5, 0.5, LightSampling::SolidAngle);
         const Vec3 d = s.point - ref;
         CHECK(s.pdf == Approx(lengthSquared(d) / (std::abs(d.z) / length(d))).epsilon(1e-9));
-        CHECK(rect->pdfSolidAngle(ref, s.point, s.normal, LightSampling::SolidAngle) == s.pdf);
+        CHECK(rect->pdfSolidAngle(ref, kAnyNormal, s.point, s.normal, LightSampling::SolidAngle) ==
+              s.pdf);
     }
     SECTION("tiny solid angle (a 1 mm square 10 m away): area sampling, pdf d^2 / (cos A)") {
         auto tiny = makeRectangle({0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0});
         const Vec3 ref(3, 4, 8);
-        const ShapeSample s = tiny->sampleSolidAngle(ref, 0.25, 0.75, LightSampling::SolidAngle);
+        const ShapeSample s =
+            tiny->sampleSolidAngle(ref, kAnyNormal, 0.25, 0.75, LightSampling::SolidAngle);
         const Vec3 d = s.point - ref;
         const double area_pdf = lengthSquared(d) / (std::abs(d.z) / length(d)) / 1e-6;
         CHECK(s.pdf == Approx(area_pdf).epsilon(1e-12));
-        CHECK(tiny->pdfSolidAngle(ref, s.point, s.normal, LightSampling::SolidAngle) ==
+        CHECK(tiny->pdfSolidAngle(ref, kAnyNormal, s.point, s.normal, LightSampling::SolidAngle) ==
               Approx(s.pdf).epsilon(1e-12));
         CHECK(s.point.x == Approx(0.25e-3));  // the area map: origin + u1 edge_u + u2 edge_v
     }
     SECTION("a skewed parallelogram keeps area sampling") {
         auto skew = makeRectangle({0, 0, 0}, {2, 0, 0}, {1, 3, 0});
         const Vec3 ref(0.5, 0.5, 0.3);
-        const ShapeSample s = skew->sampleSolidAngle(ref, 0.4, 0.6, LightSampling::SolidAngle);
+        const ShapeSample s =
+            skew->sampleSolidAngle(ref, kAnyNormal, 0.4, 0.6, LightSampling::SolidAngle);
         CHECK(s.point.x == Approx(0.8 + 0.6));
         const Vec3 d = s.point - ref;
         CHECK(s.pdf == Approx(lengthSquared(d) / (std::abs(d.z) / length(d)) / 6).epsilon(1e-12));
     }
     SECTION("the same ref always gives the same pdf, for every point") {
         const Vec3 ref(0.2, 0.7, -0.4);
-        const double pdf =
-            rect->pdfSolidAngle(ref, {0.1, 0.1, 0}, {0, 0, 1}, LightSampling::SolidAngle);
-        CHECK(rect->pdfSolidAngle(ref, {0.9, 0.3, 0}, {0, 0, 1}, LightSampling::SolidAngle) == pdf);
-        CHECK(rect->sampleSolidAngle(ref, 0.01, 0.99, LightSampling::SolidAngle).pdf == pdf);
+        const double pdf = rect->pdfSolidAngle(ref, kAnyNormal, {0.1, 0.1, 0}, {0, 0, 1},
+                                               LightSampling::SolidAngle);
+        CHECK(rect->pdfSolidAngle(ref, kAnyNormal, {0.9, 0.3, 0}, {0, 0, 1},
+                                  LightSampling::SolidAngle) == pdf);
+        CHECK(rect->sampleSolidAngle(ref, kAnyNormal, 0.01, 0.99, LightSampling::SolidAngle).pdf ==
+              pdf);
     }
 }
 
@@ -449,8 +548,9 @@ TEST_CASE("rectangle solid angle: lower noise under a close, large panel", "[sta
             const double u1 = rng.uniform(), u2 = rng.uniform();
             const ShapeSample ss =
                 solid_angle
-                    ? panel->sampleSolidAngle(ref, u1, u2, LightSampling::SolidAngle)
-                    : panel->Shape::sampleSolidAngle(ref, u1, u2, LightSampling::SolidAngle);
+                    ? panel->sampleSolidAngle(ref, kAnyNormal, u1, u2, LightSampling::SolidAngle)
+                    : panel->Shape::sampleSolidAngle(ref, kAnyNormal, u1, u2,
+                                                     LightSampling::SolidAngle);
             const Vec3 wi = normalize(ss.point - ref);
             s.add(ss.pdf > 0 ? L * std::max(0.0, dot(wi, n)) / ss.pdf : 0.0);
         }

@@ -17,6 +17,9 @@ using candela::test::Stats;
 
 namespace {
 
+// The receiving normal the shapes' sampling takes: only LightSampling::Product reads it.
+const Vec3 kAnyNormal(0, 0, 1);
+
 // A unit cube [0,1]^3 with outward counter-clockwise triangles.
 TriangleMesh unitCube() {
     TriangleMesh m;
@@ -29,9 +32,9 @@ TriangleMesh unitCube() {
     return m;
 }
 
-// Monte Carlo estimate of  int sum_hits pdfSolidAngle(ref, hit) dw  over all directions;
-// directions that miss contribute 0. Closed form: 1 for every shape
-// (the pdf of sampleSolidAngle, normalised over the points it can produce).
+// Monte Carlo estimate of  int sum_hits pdfSolidAngle(ref, kAnyNormal, hit) dw  over all
+// directions; directions that miss contribute 0. Closed form: 1 for every shape (the pdf of
+// sampleSolidAngle, normalised over the points it can produce).
 Stats integratePdfOverDirections(const Shape& shape, const Vec3& ref, uint64_t seed, int n) {
     EmbreeScene scene;
     scene.add(shape);
@@ -56,8 +59,9 @@ Stats integratePdfOverDirections(const Shape& shape, const Vec3& ref, uint64_t s
         Ray ray{ref, w};
         SurfaceHit hit;
         for (int k = 0; k < 16 && scene.intersect(ray, &hit); ++k) {
-            value +=
-                shape.pdfSolidAngle(ref, hit.point, hit.normal, LightSampling::SolidAngle) * weight;
+            value += shape.pdfSolidAngle(ref, kAnyNormal, hit.point, hit.normal,
+                                         LightSampling::SolidAngle) *
+                     weight;
             ray.origin = offsetRayOrigin(hit.point, hit.normal, w);  // continue past the hit
         }
         s.add(value);
@@ -71,11 +75,11 @@ Stats solidAngleFromSamples(const Shape& shape, const Vec3& ref, uint64_t seed, 
     Rng rng(seed);
     Stats s;
     for (int i = 0; i < n; ++i) {
-        const ShapeSample ss =
-            shape.sampleSolidAngle(ref, rng.uniform(), rng.uniform(), LightSampling::SolidAngle);
+        const ShapeSample ss = shape.sampleSolidAngle(ref, kAnyNormal, rng.uniform(), rng.uniform(),
+                                                      LightSampling::SolidAngle);
         REQUIRE(ss.pdf > 0);
-        REQUIRE(shape.pdfSolidAngle(ref, ss.point, ss.normal, LightSampling::SolidAngle) ==
-                Approx(ss.pdf).epsilon(1e-9));
+        REQUIRE(shape.pdfSolidAngle(ref, kAnyNormal, ss.point, ss.normal,
+                                    LightSampling::SolidAngle) == Approx(ss.pdf).epsilon(1e-9));
         REQUIRE(length(ss.normal) == Approx(1.0).epsilon(1e-12));
         s.add(1.0 / ss.pdf);
     }
@@ -200,8 +204,8 @@ TEST_CASE("E[1/pdf] of solid-angle samples is the subtended solid angle", "[stat
         scene.commit();
         Rng rng(32);
         for (int i = 0; i < 1000; ++i) {
-            const ShapeSample ss = sphere->sampleSolidAngle({0, d, 0}, rng.uniform(), rng.uniform(),
-                                                            LightSampling::SolidAngle);
+            const ShapeSample ss = sphere->sampleSolidAngle(
+                {0, d, 0}, kAnyNormal, rng.uniform(), rng.uniform(), LightSampling::SolidAngle);
             const Vec3 w = ss.point - Vec3(0, d, 0);
             SurfaceHit hit;
             // Rays to the cone's rim graze the sphere; they must still hit (or barely miss).
@@ -246,11 +250,11 @@ TEST_CASE("E[1/pdf] of solid-angle samples is the subtended solid angle", "[stat
 
 TEST_CASE("Edge-on area samples have pdf 0", "[analytic]") {
     auto rect = makeRectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0});
-    const ShapeSample s = rect->sampleSolidAngle({5, 0.5, 0}, 0.3, 0.4,
+    const ShapeSample s = rect->sampleSolidAngle({5, 0.5, 0}, kAnyNormal, 0.3, 0.4,
                                                  LightSampling::SolidAngle);  // ref in the plane
     CHECK(s.pdf == 0.0);
-    CHECK(rect->pdfSolidAngle({5, 0.5, 0}, {0.5, 0.5, 0}, {0, 0, 1}, LightSampling::SolidAngle) ==
-          0.0);
+    CHECK(rect->pdfSolidAngle({5, 0.5, 0}, kAnyNormal, {0.5, 0.5, 0}, {0, 0, 1},
+                              LightSampling::SolidAngle) == 0.0);
 }
 
 TEST_CASE("Degenerate shapes throw InputError naming the problem", "[analytic]") {

@@ -202,23 +202,23 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
     // floor of albedo rho; an irradiance sensor 1.2 m up faces the floor, so everything it gets
     // has been reflected once. The floor's vertices are behind one diffuse bounce (the sensor's
     // virtual white). With LightSampling::Economical from the first bounce on
-    // (behind_diffuse_bounces = 1) they sample the panel by area where R / h < 0.5 (h = 3 m, the
-    // half-diagonal 1.41 m: all of the floor), with SolidAngle uniformly in its solid angle, and
-    // BSDF rays from them that hit the panel take MIS weights against that same strategy (a
-    // mismatch would bias one of the two). With the default, Economical from the second bounce
-    // on, they sample in solid angle: the very samples of SolidAngle. Expected value, by
-    // quadrature and not by the code under test:
+    // (behind_diffuse_bounces = 1) they sample the panel by plain area where R / h < 0.5 (h = 3 m,
+    // the half-diagonal 1.41 m: all of the floor); with the default (Economical from the second
+    // bounce on) by Product, the area density shaped by the floor's cosine and the panel's
+    // d^2 / cos; with SolidAngle uniformly in its solid angle. BSDF rays from them that hit the
+    // panel take MIS weights against that same strategy (a mismatch would bias the estimate).
+    // Expected value, by quadrature and not by the code under test:
     //   E_floor(x) = L pi F(x), F from a differential area to a parallel rectangle with a corner
     //   above it (Howell's catalogue of configuration factors),
     //   G(a, b) = (1 / 2 pi) [a' atan(b / s_a) + b' atan(a / s_b)], a' = a / s_a,
     //   s_a = sqrt(a^2 + h^2), summed with signs over the panel's corners (itself checked against
     //   a quadrature of h^2 / r^4 over the panel below);
     //   E_sensor = int rho / pi E_floor(x) cos_s cos_x / d^2 dA = int rho / pi E_floor hs^2 / d^4.
-    // Two more estimates see the panel from vertices that are not behind a diffuse bounce, where
-    // every setting samples it in solid angle (R / h = 0.47 there too): an irradiance sensor on
-    // the floor facing up (E = E_floor) and a camera-like ray onto the floor (L = rho E_floor /
-    // pi). They are the same under all three settings, so they run under the first, where a
-    // light hit after the first bounce that took its MIS pdf from the wrong vertex's strategy,
+    // Two more estimates see the panel from vertices that are not behind a diffuse bounce (R / h
+    // = 0.47 there too): an irradiance sensor on the floor facing up (E = E_floor) and a
+    // camera-like ray onto the floor (L = rho E_floor / pi). They run under the first setting,
+    // where those vertices sample by Product and the later ones by plain area: a light hit
+    // after the first bounce that took its MIS pdf from the wrong vertex's strategy or normal,
     // or a sensor's point sampled like a vertex one bounce in, would bias them.
     const double L_nm = 1.0, rho = 0.5, h = 3.0, hs = 1.2, half = 10.0, a = 1.0;
     const Vec3 sensor(0.4, hs, 0.3);
@@ -287,21 +287,23 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
     const double expected_L_nm = rho / kPi * floorIrradiance(on_floor.x, on_floor.z);
     struct Setting {
         const char* name;
-        LightSampling how;
+        LightSampling before, behind;
         int bounces;
     };
     const Setting settings_tried[] = {
-        {"economical from the first bounce", LightSampling::Economical, 1},
-        {"the default", LightSampling::Economical, 2},
-        {"solid angle", LightSampling::SolidAngle, 1}};
-    double estimates[3];
+        {"economical from the first bounce", LightSampling::Product, LightSampling::Economical, 1},
+        {"the default", LightSampling::Product, LightSampling::Economical, 2},
+        {"solid angle", LightSampling::SolidAngle, LightSampling::SolidAngle, 1},
+        {"product from the first bounce", LightSampling::Product, LightSampling::Product, 1}};
+    double estimates[4];
     int j = 0;
     for (const Setting& tried : settings_tried) {
         SensorSettings settings;
         settings.spp = 65536;  // a standard error of 0.02%: an MIS mismatch biases by 0.2%
         settings.seed = 3;
         settings.path.max_depth = 16;
-        settings.path.behind_diffuse = tried.how;
+        settings.path.before_diffuse = tried.before;
+        settings.path.behind_diffuse = tried.behind;
         settings.path.behind_diffuse_bounces = tried.bounces;
         const bool first = j == 0;
         const std::vector<SensorResult> results = evaluateSensors(
@@ -327,6 +329,11 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
         CHECK(std::abs(L.mean - expected_L_nm) < 4 * L.stderr_ + 1e-5 * expected_L_nm);
         CHECK(L.stderr_ < 2e-4 * expected_L_nm);
     }
-    CHECK(estimates[0] != estimates[2]);  // the two strategies drew different samples
-    CHECK(estimates[1] == estimates[2]);  // the default samples in solid angle one bounce in
+    // The three strategies drew different samples at the floor.
+    CHECK(estimates[0] != estimates[1]);
+    CHECK(estimates[1] != estimates[2]);
+    CHECK(estimates[0] != estimates[2]);
+    // Only the floor's vertices, one bounce in, sample the panel here (its rays end on the
+    // panel or escape): the default samples them by Product, to the bit.
+    CHECK(estimates[1] == estimates[3]);
 }

@@ -21,6 +21,9 @@ using candela::test::irradianceAt550;
 
 namespace {
 
+// The receiving normal the shapes' sampling takes: only LightSampling::Product reads it.
+const Vec3 kAnyNormal(0, 0, 1);
+
 SpectralSettings visible(int lanes = 4) { return SpectralSettings{360, 830, lanes}; }
 
 const Material* diffuse(Scene& s, double albedo) {
@@ -40,7 +43,8 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
     // ray toward it, and evaluate AreaLight::pdf at the hit exactly as the path tracer does
     // (previous vertex, Embree hit point, Embree geometric normal). Spheres seen from outside use
     // cone sampling, so every sample is on the near side; the far side has density 0. Both light
-    // samplings (the rectangle, R / h = 0.47 from ref, is sampled by area with Economical).
+    // samplings (the rectangle, R / h = 0.47 from ref, is sampled by area with Economical, by the
+    // receiver-weighted area density with Product, which takes ref's normal n in both calls).
     Scene scene(visible());
     const Emission e{Spectrum::constant(1.0), true};
     TriangleMesh tet;
@@ -56,7 +60,8 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
     const Vec3 ref(0.1, -0.5, 0.2), n(0, 1, 0);
     Rng rng(3, 3, 3);
     for (unsigned id : ids)
-        for (const LightSampling how : {LightSampling::SolidAngle, LightSampling::Economical}) {
+        for (const LightSampling how :
+             {LightSampling::SolidAngle, LightSampling::Economical, LightSampling::Product}) {
             const Scene::ShapeEntry& entry = scene.shape(id);
             REQUIRE(entry.light);
             int checked = 0;
@@ -76,9 +81,8 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
                     CHECK(id == ids[3]);
                     continue;
                 }
-                INFO("shape " << id << " sample " << k << " economical "
-                              << (how == LightSampling::Economical));
-                CHECK(entry.light->pdf(ref, hit.point, hit.normal, how) ==
+                INFO("shape " << id << " sample " << k << " strategy " << static_cast<int>(how));
+                CHECK(entry.light->pdf(ref, n, hit.point, hit.normal, how) ==
                       Approx(s.pdf).epsilon(1e-6));
                 if (id == ids[1]) {
                     // The unit square in the plane y = 1: by area, pdf = d^2 / (A |cos theta_l|).
@@ -108,13 +112,15 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
         }
     SECTION("sphere: the far side of an outside sphere has density 0, an inside sphere uses area") {
         auto sphere = makeSphere({0, 2, 0}, 0.5, false);
-        CHECK(sphere->pdfSolidAngle(ref, {0, 2.5, 0}, {0, 1, 0}, LightSampling::SolidAngle) == 0.0);
-        CHECK(sphere->pdfSolidAngle(ref, {0, 1.5, 0}, {0, -1, 0}, LightSampling::SolidAngle) > 0.0);
+        CHECK(sphere->pdfSolidAngle(ref, kAnyNormal, {0, 2.5, 0}, {0, 1, 0},
+                                    LightSampling::SolidAngle) == 0.0);
+        CHECK(sphere->pdfSolidAngle(ref, kAnyNormal, {0, 1.5, 0}, {0, -1, 0},
+                                    LightSampling::SolidAngle) > 0.0);
         auto room = makeSphere({0, 0, 0}, 2.0, true);
-        const ShapeSample s =
-            room->sampleSolidAngle({0.1, 0.2, 0.3}, 0.3, 0.6, LightSampling::SolidAngle);
-        CHECK(room->pdfSolidAngle({0.1, 0.2, 0.3}, s.point, s.normal, LightSampling::SolidAngle) ==
-              Approx(s.pdf).epsilon(1e-9));
+        const ShapeSample s = room->sampleSolidAngle({0.1, 0.2, 0.3}, kAnyNormal, 0.3, 0.6,
+                                                     LightSampling::SolidAngle);
+        CHECK(room->pdfSolidAngle({0.1, 0.2, 0.3}, kAnyNormal, s.point, s.normal,
+                                  LightSampling::SolidAngle) == Approx(s.pdf).epsilon(1e-9));
     }
 }
 
