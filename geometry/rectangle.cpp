@@ -8,8 +8,9 @@
 // `ref`, the shape and the caller's LightSampling alone, never at random, so pdfSolidAngle
 // reproduces it exactly: area sampling (Shape's default) for skewed parallelograms, for `ref` in
 // the plane, when Omega is below kMinSolidAngle_sr (the sampling map's angles carry absolute, not
-// relative, errors), and, for LightSampling::Economical only, when the rectangle is small seen
-// from `ref`: half-diagonal R < kAreaSamplingBelow * h, h the distance of `ref` from the plane.
+// relative, errors), and, for LightSampling::Economical (plain area) and Product (area with the
+// receiver-weighted bilinear density) only, when the rectangle is small seen from `ref`:
+// half-diagonal R < kAreaSamplingBelow * h, h the distance of `ref` from the plane.
 // R / h bounds both the angle the rectangle subtends (below 2 atan(R / h)) and how much the area
 // pdf d^2 / (A cos) varies over it.
 //
@@ -40,6 +41,13 @@
 //   that one bounce alone, and get 1.39-1.47x the efficiency; the Cornell box sensors
 //   0.97-0.985x and its camera 0.98-1.01x. Solid angle at every vertex: the same 1.47x on the
 //   floor sensors, 0.86x on the Cornell box sensors.
+// - LightSampling::Product (a4fc8dc), for those same vertices where the rectangle is small:
+//   area samples with a bilinear density through the corners' max(cos_r, 0.01) cos_l / d^2
+//   carry L A cos_r cos_l / (d^2 b), flatter still than solid angle's L Omega cos_r, at about
+//   0.6 of its cost. Against solid angle there: black-room sensors 3.2x (facing the panel) and
+//   23x (tilted 45 degrees), the camera over the floor 2.4-2.5x, the lit-floor sensors 1.05x,
+//   the Cornell box camera and sensors 1.0-1.05x. Behind two bounces plain area stays cheaper
+//   for the same noise (Product there: variance -0.7%, time +5% on the Cornell camera).
 #include <algorithm>
 #include <cmath>
 #include <memory>
