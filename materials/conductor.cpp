@@ -34,39 +34,43 @@ SampledSpectrum ConductorMaterial::fresnel(const ShadingPoint& at, double cos_i,
     return r;
 }
 
-SampledSpectrum ConductorMaterial::eval(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
-                                        const SampledWavelengths& wl) const {
-    if (distribution_.effectivelySmooth() || !(wo.z > 0) || !(wi.z > 0)) return {};
-    Vec3 wm = wo + wi;
-    const double len = length(wm);
-    if (len == 0) return {};
-    wm = wm / len;
+bool ConductorMaterial::halfVector(const Vec3& wo, const Vec3& wi, Vec3* wm) const {
+    if (distribution_.effectivelySmooth() || !(wo.z > 0) || !(wi.z > 0)) return false;
+    const Vec3 sum = wo + wi;
+    const double len = length(sum);
+    if (len == 0) return false;
+    *wm = sum / len;
+    return true;
+}
+
+SampledSpectrum ConductorMaterial::evalAt(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
+                                          const Vec3& wm, const SampledWavelengths& wl) const {
     const double value = distribution_.D(wm) * distribution_.G(wo, wi) / (4.0 * wo.z * wi.z);
     return fresnel(at, dot(wo, wm), wl) * static_cast<float>(value);
 }
 
-double ConductorMaterial::pdf(const ShadingPoint&, const Vec3& wo, const Vec3& wi,
-                              const SampledWavelengths&) const {
-    if (distribution_.effectivelySmooth() || !(wo.z > 0) || !(wi.z > 0)) return 0.0;
-    Vec3 wm = wo + wi;
-    const double len = length(wm);
-    if (len == 0) return 0.0;
-    wm = wm / len;
+double ConductorMaterial::pdfAt(const Vec3& wo, const Vec3& wm) const {
     // Change of variables from the half vector to the reflected direction: dwm/dwi = 1/(4 wo.wm).
     return distribution_.visibleD(wo, wm) / (4.0 * std::abs(dot(wo, wm)));
 }
 
+SampledSpectrum ConductorMaterial::eval(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
+                                        const SampledWavelengths& wl) const {
+    Vec3 wm;
+    return halfVector(wo, wi, &wm) ? evalAt(at, wo, wi, wm, wl) : SampledSpectrum{};
+}
+
+double ConductorMaterial::pdf(const ShadingPoint&, const Vec3& wo, const Vec3& wi,
+                              const SampledWavelengths&) const {
+    Vec3 wm;
+    return halfVector(wo, wi, &wm) ? pdfAt(wo, wm) : 0.0;
+}
+
 BsdfEval ConductorMaterial::evalAndPdf(const ShadingPoint& at, const Vec3& wo, const Vec3& wi,
                                        const SampledWavelengths& wl) const {
-    // eval() and pdf() above, term for term.
-    if (distribution_.effectivelySmooth() || !(wo.z > 0) || !(wi.z > 0)) return {};
-    Vec3 wm = wo + wi;
-    const double len = length(wm);
-    if (len == 0) return {};
-    wm = wm / len;
-    const double value = distribution_.D(wm) * distribution_.G(wo, wi) / (4.0 * wo.z * wi.z);
-    return {fresnel(at, dot(wo, wm), wl) * static_cast<float>(value),
-            distribution_.visibleD(wo, wm) / (4.0 * std::abs(dot(wo, wm)))};
+    Vec3 wm;
+    if (!halfVector(wo, wi, &wm)) return {};
+    return {evalAt(at, wo, wi, wm, wl), pdfAt(wo, wm)};
 }
 
 BsdfSample ConductorMaterial::sample(const ShadingPoint& at, const Vec3& wo,
@@ -85,7 +89,7 @@ BsdfSample ConductorMaterial::sample(const ShadingPoint& at, const Vec3& wo,
     const Vec3 wi = reflect(wo, wm);
     if (!(wi.z > 0)) return s;  // reflected below the surface: masked, no sample
     s.wi = wi;
-    s.pdf = distribution_.visibleD(wo, wm) / (4.0 * std::abs(dot(wo, wm)));
+    s.pdf = pdfAt(wo, wm);
     if (!(s.pdf > 0) || !std::isfinite(s.pdf)) return BsdfSample{};
     s.f = eval(at, wo, wi, wl);
     s.flags = kBsdfReflection | kBsdfGlossy;

@@ -44,6 +44,12 @@ class ConductorMaterial final : public Material {
   private:
     SampledSpectrum fresnel(const ShadingPoint& at, double cos_i,
                             const SampledWavelengths& wl) const;
+    // The unit half vector of wo and wi, or false where f and pdf are 0 (a smooth surface, either
+    // direction below it, wi = -wo); then f and the pdf at that half vector.
+    bool halfVector(const Vec3& wo, const Vec3& wi, Vec3* wm) const;
+    SampledSpectrum evalAt(const ShadingPoint& at, const Vec3& wo, const Vec3& wi, const Vec3& wm,
+                           const SampledWavelengths& wl) const;
+    double pdfAt(const Vec3& wo, const Vec3& wm) const;
 
     SpectrumTextureRef eta_, k_;
     TrowbridgeReitz distribution_;
