@@ -86,16 +86,16 @@ class Rectangle final : public Shape {
 
     ShapeSample sampleSolidAngle(const Vec3& ref, const Vec3& ref_normal, double u1, double u2,
                                  LightSampling how) const override {
-        if (how == LightSampling::Product && right_angled_ && small(ref)) {
-            double w[4];
-            cornerWeights(ref, ref_normal, w);
+        double w[4];
+        if (how == LightSampling::Product && right_angled_ && small(ref) &&
+            cornerWeights(ref, ref_normal, w)) {
             // The bilinear density's marginal in t, then s given t: each linear in its variable.
             const double t = sampleLinear(u2, w[0] + w[1], w[2] + w[3]);
             const double s = sampleLinear(u1, (1 - t) * w[0] + t * w[2], (1 - t) * w[1] + t * w[3]);
             const Vec3 p = origin_ + edge_u_ * s + edge_v_ * t;
             return {p, normal_, bilinearPdf(s, t, w) / area_m2_ * areaToSolidAngle(ref, p)};
         }
-        if (!right_angled_ || (how == LightSampling::Economical && small(ref)))
+        if (!right_angled_ || (how != LightSampling::SolidAngle && small(ref)))
             return Shape::sampleSolidAngle(ref, ref_normal, u1, u2, how);
         const SphericalRectangle sr = spherical(ref);
         if (!useSolidAngle(sr)) return Shape::sampleSolidAngle(ref, ref_normal, u1, u2, how);
@@ -108,15 +108,15 @@ class Rectangle final : public Shape {
 
     double pdfSolidAngle(const Vec3& ref, const Vec3& ref_normal, const Vec3& p, const Vec3& n,
                          LightSampling how) const override {
-        if (how == LightSampling::Product && right_angled_ && small(ref)) {
-            double w[4];
-            cornerWeights(ref, ref_normal, w);
+        double w[4];
+        if (how == LightSampling::Product && right_angled_ && small(ref) &&
+            cornerWeights(ref, ref_normal, w)) {
             const Vec3 q = p - origin_;
             const double s = std::clamp(dot(q, u_hat_) / len_u_m_, 0.0, 1.0);
             const double t = std::clamp(dot(q, v_hat_) / len_v_m_, 0.0, 1.0);
             return bilinearPdf(s, t, w) / area_m2_ * areaToSolidAngle(ref, p);
         }
-        if (!right_angled_ || (how == LightSampling::Economical && small(ref)))
+        if (!right_angled_ || (how != LightSampling::SolidAngle && small(ref)))
             return Shape::pdfSolidAngle(ref, ref_normal, p, n, how);
         const SphericalRectangle sr = spherical(ref);
         if (!useSolidAngle(sr)) return Shape::pdfSolidAngle(ref, ref_normal, p, n, how);
@@ -157,15 +157,19 @@ class Rectangle final : public Shape {
     // Product's weights at the corners (s, t) = (0, 0), (1, 0), (0, 1), (1, 1): the irradiance
     // integrand's geometric factor per unit area, max(cos_r, 0.01) cos_l / d^2, with cos_r about
     // ref_normal and cos_l about the rectangle's normal (all positive: ref is off the plane).
-    void cornerWeights(const Vec3& ref, const Vec3& ref_normal, double w[4]) const {
+    // False if they are not all positive and finite (a ref some 1e100 m away: then plain area).
+    bool cornerWeights(const Vec3& ref, const Vec3& ref_normal, double w[4]) const {
         const Vec3 corners[4] = {origin_, origin_ + edge_u_, origin_ + edge_v_,
                                  origin_ + edge_u_ + edge_v_};
+        bool positive = true;
         for (int i = 0; i < 4; ++i) {
             const Vec3 d = corners[i] - ref;
             const double d2 = dot(d, d), inverse_d = 1.0 / std::sqrt(d2);
             const double cos_r = std::max(kMinReceiverCos, dot(ref_normal, d) * inverse_d);
             w[i] = cos_r * std::abs(dot(normal_, d)) * inverse_d / d2;
+            positive = positive && w[i] > 0 && std::isfinite(w[i]);
         }
+        return positive;
     }
     // x in [0, 1) with density proportional to a (1 - x) + b x (a, b >= 0, not both 0): the root
     // in [0, 1] of its CDF, a x + (b - a) x^2 / 2 = u (a + b) / 2, written without the

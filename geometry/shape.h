@@ -30,7 +30,7 @@ namespace candela {
 // How a shape is sampled for light seen from a point (sampleSolidAngle and pdfSolidAngle take the
 // same value, so the pdf always matches the sampler):
 // - SolidAngle: uniformly in the solid angle the shape subtends wherever it can (spheres,
-//   right-angled rectangles), the default. Each sample then carries the same radiance times
+//   right-angled rectangles). Each sample then carries the same radiance times
 //   Omega, a flat integrand that Owen-scrambled Sobol' points integrate far faster than
 //   1/sqrt(n): where the light reaches the image directly it is worth its extra cost many times.
 // - Economical: area sampling where the shape is small seen from the point (a rectangle whose
@@ -40,9 +40,11 @@ namespace candela {
 // - Product: where a rectangle is small seen from the point (as for Economical), by area with a
 //   density bilinear in the rectangle's parameters through the values of cos(theta) at `ref`
 //   (about `ref_normal`, floored at 0.01) times cos(theta_light) / d^2 at its four corners: nearly
-//   the whole irradiance integrand, at a fifth of a spherical rectangle's cost; solid angle
-//   elsewhere. For the camera's and sensors' own vertices and those one bounce in.
-// Only Product reads the receiving normal `ref_normal`; the other strategies ignore it.
+//   the whole irradiance integrand, at about 0.6 of a spherical rectangle's cost; solid angle
+//   elsewhere. For the camera's and sensors' own vertices and those one diffuse bounce in.
+// Only Product reads the receiving normal `ref_normal`; the other strategies ignore it. A zero
+// `ref_normal` leaves the receiver's cosine out (every corner's taken as 0.01): for surfaces that
+// receive from both sides (transmitting materials).
 enum class LightSampling { SolidAngle, Economical, Product };
 
 struct ShapeSample {

@@ -72,14 +72,20 @@ bool sidesAgree(const Vec3& wo_local, const Vec3& wi_local, double wo_dot_ng, do
     return shading_reflects == geometric_reflects;
 }
 
+// The receiving normal LightSampling::Product shapes its density with: the shading normal, or
+// none (zero) for a transmitting material, which receives light from both sides.
+Vec3 receivingNormal(const Material& material, const Vec3& shading_normal) {
+    return material.transmits() ? Vec3() : shading_normal;
+}
+
 }  // namespace
 
 PathTracer::PathTracer(const Scene& scene, const PathSettings& settings)
     : scene_(scene),
       settings_(settings),
       sensor_white_(constantTexture(1.0, scene.spectral().min_nm, scene.spectral().max_nm)) {
-    // A sensor's own point (no bounce before it) samples in solid angle, as a camera's first
-    // vertex does: the rule below must agree.
+    // A sensor's own point (no bounce before it) samples lights as a camera's first vertex does
+    // (before_diffuse): the rule below must agree.
     if (settings_.behind_diffuse_bounces < 1)
         throw std::logic_error("PathSettings::behind_diffuse_bounces must be at least 1");
 }
@@ -153,7 +159,8 @@ SampledSpectrum PathTracer::directLight(const Vertex& v, const SpectrumTexture* 
     for (const auto& light : scene_.lights()) {
         const Sample2D u = sampler.get2D();  // drawn always: dimensions stay aligned
         if (skip_delta && light->isDelta()) continue;
-        const LightSample s = light->sample(v.p, v.shading.n, wl, u.u, u.v, how);
+        const LightSample s =
+            light->sample(v.p, receivingNormal(*v.material, v.shading.n), wl, u.u, u.v, how);
         if (!(s.pdf > 0) || s.radiance.isZero()) continue;
         const Vec3 wi = v.shading.toLocal(s.wi);
         if (!sidesAgree(v.wo, wi, v.wo_dot_ng, dot(v.ng, s.wi))) continue;
@@ -185,7 +192,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
     // pdf of the direction it sampled, and whether that was a delta lobe (then no MIS).
     bool have_prev = from != nullptr;
     Vec3 prev_p = from ? from->p : Vec3();
-    Vec3 prev_n = from ? from->shading.n : Vec3();
+    Vec3 prev_n = from ? receivingNormal(*from->material, from->shading.n) : Vec3();
     double prev_pdf = from_pdf;
     bool prev_specular = from_specular;
     LightSampling prev_how = from_how;  // the light sampling at the previous vertex
@@ -289,7 +296,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
         ray = spawnRay(hit.point, hit.normal, wi_world, INFINITY);
         have_prev = true;
         prev_p = hit.point;
-        prev_n = vertex.shading.n;
+        prev_n = receivingNormal(*m, vertex.shading.n);
         prev_pdf = bs.pdf;
         prev_specular = isSpecular(bs.flags);
         prev_how = how;

@@ -337,3 +337,52 @@ TEST_CASE("light seen after a diffuse bounce: both light samplings give the floo
     // panel or escape): the default samples them by Product, to the bit.
     CHECK(estimates[1] == estimates[3]);
 }
+
+TEST_CASE("a tilted sensor whose horizon cuts a panel: E = L int max(cos_r, 0) cos_l / d^2 dA",
+          "[statistical]") {
+    // A 2 x 2 m panel (L = 1 W/m2/sr/nm, facing down) 3 m above a sensor in an empty black world,
+    // the sensor's normal tilted 80 degrees from the vertical, so its horizon crosses the panel
+    // 0.53 m from one edge: the receiver's cosine is not the light's, and is 0 over a strip of
+    // the panel (R / h = 0.47: LightSampling::Product at the sensor's own point, the default).
+    // Expected value by the midpoint rule over 1000 x 1000 cells of the panel, written here.
+    const double h = 3.0, a = 1.0, tilt = 80.0 * kPi / 180.0;
+    const Vec3 p(0.5, 0, 0.2), n(std::sin(tilt), std::cos(tilt), 0);
+    auto irradiance_nm = [&](int cells) {
+        double sum = 0;
+        for (int i = 0; i < cells; ++i)
+            for (int k = 0; k < cells; ++k) {
+                const Vec3 q(-a + (i + 0.5) * 2 * a / cells, h, -a + (k + 0.5) * 2 * a / cells);
+                const Vec3 d = q - p;
+                const double r2 = dot(d, d), r = std::sqrt(r2);
+                sum += std::max(0.0, dot(n, d) / r) * (d.y / r) / r2 * (2 * a / cells) *
+                       (2 * a / cells);
+            }
+        return sum;
+    };
+    const double e_nm = irradiance_nm(1000);
+    // The kink along the horizon limits the rule to first order in the cell size: halving the
+    // cells moves it by well under the 1e-5 allowed below.
+    CHECK(irradiance_nm(500) == Approx(e_nm).epsilon(1e-5));
+    const double expected = e_nm * 470.0;  // W/m2 over 360-830 nm
+    Scene scene(visible());
+    scene.addShape(makeRectangle({-a, h, -a}, {2 * a, 0, 0}, {0, 0, 2 * a}), nullptr,
+                   Emission{Spectrum::constant(1.0), false});
+    scene.commit();
+    SensorSpec s;
+    s.name = "tilted";
+    s.normal = n;
+    s.points = {p};
+    for (const LightSampling how : {LightSampling::Product, LightSampling::SolidAngle}) {
+        SensorSettings settings;
+        settings.spp = 16384;
+        settings.seed = 4;
+        settings.path.before_diffuse = how;
+        const SensorResult r = evaluateSensors(scene, {s}, settings).at(0);
+        INFO((how == LightSampling::Product ? "product" : "solid angle")
+             << ": E = " << r.radiometric[0] << " +- " << r.radiometric_stderr[0] << " expected "
+             << expected);
+        CHECK(std::abs(r.radiometric[0] - expected) <
+              4 * r.radiometric_stderr[0] + 1e-5 * expected);
+        CHECK(r.radiometric_stderr[0] < 1e-3 * expected);
+    }
+}
