@@ -351,29 +351,57 @@ TEST_CASE("rectangle Product: samples follow the bilinear density of the corner 
     // receiving normal). The test writes w and the cells' integrals of b out on its own, runs a
     // chi-square test of the samples over a 12 x 12 grid, and checks each sample's pdf per sr
     // against b, d^2 / cos_l and pdfSolidAngle. Receivers facing the light, tilted 60 degrees,
-    // and nearly edge-on, where two corners are below the horizon (the 0.01 floor).
+    // nearly edge-on (two corners below the horizon: the 0.01 floor), facing away (every corner
+    // floored), and behind the rectangle (a two-sided light seen from its back); the unit square
+    // and a rotated 0.3 x 1.7 m rectangle, where s and t have different lengths.
     struct Case {
         const char* name;
-        Vec3 ref, normal;
+        Vec3 origin, edge_u, edge_v, ref, normal;
     };
     const Vec3 o(-0.5, -0.5, 0), eu(1, 0, 0), ev(0, 1, 0);  // the unit square, normal +z
+    const Vec3 ru = normalize(Vec3(1, 2, -0.5)) * 0.3;
+    const Vec3 rv = normalize(cross(ru, Vec3(0.3, -1, 2))) * 1.7;
+    const Vec3 rn = normalize(cross(ru, rv)), rc = Vec3(2, 1, 3) + (ru + rv) * 0.5;
     const Case cases[] = {
-        {"facing it, R / h = 0.471", {0.3, -0.2, 1.5}, {0, 0, -1}},
-        {"tilted 60 degrees, off-axis", {1.2, 0.4, 2.0}, normalize(Vec3(-std::sqrt(3.0), 0, -1))},
-        {"nearly edge-on: corners below the horizon", {0.1, 0.2, 1.6}, normalize(Vec3(1, 0, -0.1))},
+        {"square, facing it, R / h = 0.471", o, eu, ev, {0.3, -0.2, 1.5}, {0, 0, -1}},
+        {"square, tilted 60 degrees, off-axis",
+         o,
+         eu,
+         ev,
+         {1.2, 0.4, 2.0},
+         normalize(Vec3(-std::sqrt(3.0), 0, -1))},
+        {"square, nearly edge-on: corners below the horizon",
+         o,
+         eu,
+         ev,
+         {0.1, 0.2, 1.6},
+         normalize(Vec3(1, 0, -0.1))},
+        {"square, facing away: every corner floored", o, eu, ev, {0.2, 0.1, 1.7}, {0, 0, 1}},
+        {"square seen from behind (two-sided)",
+         o,
+         eu,
+         ev,
+         {-0.3, 0.2, -1.6},
+         normalize(Vec3(0.2, 0, 1))},
+        {"rotated 0.3 x 1.7 m, tilted receiver", Vec3(2, 1, 3), ru, rv, rc + rn * 2.1 + ru * 0.4,
+         normalize(-rn + rv * 0.5)},
     };
-    auto rect = makeRectangle(o, eu, ev);
     const int grid = 12, n = 240000;
     uint64_t seed = 500;
     for (const Case& c : cases) {
+        auto rect = makeRectangle(c.origin, c.edge_u, c.edge_v);
+        const Vec3 light_normal = normalize(cross(c.edge_u, c.edge_v));
         double w[4];
-        const Vec3 corners[4] = {o, o + eu, o + ev, o + eu + ev};
+        const Vec3 corners[4] = {c.origin, c.origin + c.edge_u, c.origin + c.edge_v,
+                                 c.origin + c.edge_u + c.edge_v};
         for (int i = 0; i < 4; ++i) {
             const Vec3 d = corners[i] - c.ref;
             const double r = length(d);
-            w[i] = std::max(0.01, dot(c.normal, d) / r) * std::abs(d.z) / (r * r * r);
+            w[i] =
+                std::max(0.01, dot(c.normal, d) / r) * std::abs(dot(light_normal, d)) / (r * r * r);
         }
         const double sum_w = w[0] + w[1] + w[2] + w[3];
+        const double area = length(c.edge_u) * length(c.edge_v);
         auto bilinear = [&](double s, double t) {
             return 4 *
                    ((1 - s) * (1 - t) * w[0] + s * (1 - t) * w[1] + (1 - s) * t * w[2] +
@@ -400,11 +428,13 @@ TEST_CASE("rectangle Product: samples follow the bilinear density of the corner 
             chiSquareOnGrid(expected, grid, n, [&](double* sp, double* tp) {
                 const ShapeSample ss = rect->sampleSolidAngle(
                     c.ref, c.normal, rng.uniform(), rng.uniform(), LightSampling::Product);
-                *sp = ss.point.x - o.x;
-                *tp = ss.point.y - o.y;
+                const Vec3 q = ss.point - c.origin;
+                *sp = dot(q, c.edge_u) / dot(c.edge_u, c.edge_u);
+                *tp = dot(q, c.edge_v) / dot(c.edge_v, c.edge_v);
                 const Vec3 d = ss.point - c.ref;
                 const double d2 = dot(d, d);
-                const double pdf_sr = bilinear(*sp, *tp) * d2 / (std::abs(d.z) / std::sqrt(d2));
+                const double pdf_sr = bilinear(*sp, *tp) / area * d2 /
+                                      (std::abs(dot(light_normal, d)) / std::sqrt(d2));
                 worst_pdf = std::max(worst_pdf, std::abs(ss.pdf - pdf_sr) / pdf_sr);
                 const double again = rect->pdfSolidAngle(c.ref, c.normal, ss.point, ss.normal,
                                                          LightSampling::Product);
@@ -415,8 +445,9 @@ TEST_CASE("rectangle Product: samples follow the bilinear density of the corner 
         CHECK(chi.p_value > 1e-3);
         CHECK(worst_pdf < 1e-9);
     }
+    const Vec3 ref(0.3, -0.2, 1.3);
+    auto rect = makeRectangle(o, eu, ev);
     {  // Not small seen from ref (R / h = 0.544): uniform in solid angle.
-        const Vec3 ref(0.3, -0.2, 1.3);
         const double omega = omegaClosedForm(-0.8, 0.2, -0.3, 0.7, 1.3);
         const ShapeSample ss =
             rect->sampleSolidAngle(ref, {0, 0, -1}, 0.3, 0.8, LightSampling::Product);
