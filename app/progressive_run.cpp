@@ -56,9 +56,9 @@ std::map<std::string, std::string> runIdentity(const LoadedScene& s, const RunOv
     // "auto" names its strategies and the bounce the plain area samples start at, so a change of
     // that rule refuses too.
     id["light_sampling"] =
-        s.behind_diffuse == LightSampling::SolidAngle
-            ? std::string(lightSamplingName(s.behind_diffuse))
-            : std::string(lightSamplingName(s.behind_diffuse)) + ", product before bounce " +
+        s.light_sampling == LightSamplingRule::SolidAngle
+            ? std::string(lightSamplingName(s.light_sampling))
+            : std::string(lightSamplingName(s.light_sampling)) + ", product before bounce " +
                   std::to_string(pathSettings(s).behind_diffuse_bounces) + ", area from it";
     id["max_depth"] = std::to_string(s.max_depth);
     id["wavelengths_per_sample"] = std::to_string(s.spectral.wavelengths_per_sample);

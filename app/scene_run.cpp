@@ -43,7 +43,7 @@ FilmMetadata filmMetadata(const LoadedScene& s, const RunOverrides& o, int spp) 
     meta.max_depth = s.max_depth;
     meta.wavelengths_per_sample = s.spectral.wavelengths_per_sample;
     meta.sampler = s.sampler == SamplerKind::Sobol ? "sobol" : "independent";
-    meta.light_sampling = lightSamplingName(s.behind_diffuse);
+    meta.light_sampling = lightSamplingName(s.light_sampling);
     return meta;
 }
 

@@ -29,9 +29,6 @@ using namespace candela;
 
 namespace {
 
-// The receiving normal the shapes' sampling takes: only LightSampling::Product reads it.
-const Vec3 kAnyNormal(0, 0, 1);
-
 volatile double g_sink = 0;  // keeps the optimiser from dropping the kernels' results
 
 // ns per call of `body(i)` for i in [0, n), the fastest of `repeat` rounds. Every kernel's whole
@@ -109,8 +106,7 @@ int main(int argc, char** argv) {
         rows.push_back({what, nsPerCall(n, repeat, body)});
     };
     add("rectangle light, solid angle (spherical rectangle)", calls, [&](int i) {
-        return panel
-            .sampleSolidAngle(points[i], kAnyNormal, us[i].u, us[i].v, LightSampling::SolidAngle)
+        return panel.sampleSolidAngle(points[i], z, us[i].u, us[i].v, LightSampling::SolidAngle)
             .pdf;
     });
     // The spherical rectangle's two halves, built as Rectangle::sampleSolidAngle builds it.
@@ -133,8 +129,7 @@ int main(int argc, char** argv) {
     });
     add("rectangle light, area sample converted to solid angle", calls, [&](int i) {
         return panel
-            .Shape::sampleSolidAngle(points[i], kAnyNormal, us[i].u, us[i].v,
-                                     LightSampling::Economical)
+            .Shape::sampleSolidAngle(points[i], z, us[i].u, us[i].v, LightSampling::Economical)
             .pdf;
     });
     add("AreaLight::sample in solid angle, with its emitted radiance", calls, [&](int i) {
@@ -155,6 +150,13 @@ int main(int argc, char** argv) {
             const int i = far_points[k];
             const LightSample ls =
                 light->sample(points[i], z, wls[i], us[i].u, us[i].v, LightSampling::Economical);
+            return ls.pdf + ls.radiance[0];
+        });
+    add("AreaLight::sample in solid angle (the same points)", static_cast<int>(far_points.size()),
+        [&](int k) {
+            const int i = far_points[k];
+            const LightSample ls =
+                light->sample(points[i], z, wls[i], us[i].u, us[i].v, LightSampling::SolidAngle);
             return ls.pdf + ls.radiance[0];
         });
     // The same points with LightSampling::Product (receiver normal facing the panel): the

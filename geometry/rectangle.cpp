@@ -14,16 +14,17 @@
 // R / h bounds both the angle the rectangle subtends (below 2 atan(R / h)) and how much the area
 // pdf d^2 / (A cos) varies over it.
 //
-// Why solid angle by default, and 0.5 behind diffuse bounces (measured, never asserted; one
-// thread, `bench_render --variance 12` = luminance variance over 12 seeds times CPU time, and
-// `candela measure` sensors' squared relative standard error times CPU time):
+// Why solid angle rather than plain area before two diffuse bounces, and 0.5 behind them
+// (measured, never asserted; one thread, `bench_render --variance 12` = luminance variance over 12
+// seeds times CPU time, and `candela measure` sensors' squared relative standard error times CPU
+// time):
 // - Under Owen-scrambled Sobol' points a flat integrand converges much faster than 1/sqrt(n).
 //   Solid-angle samples all carry L Omega cos, area samples L A cos cos_l / d^2. So where the
-//   light reaches the image or the sensor directly, solid angle wins however small the light,
-//   though it costs ~120 ns a sample more (an atan2, a sincos and a chain of roots). 1 x 1 m
-//   panel, irradiance sensors in a black room, 16 384 spp: 11x the efficiency at R / h = 0.05,
-//   0.1 and 0.2 on a plane facing the panel, 1.4-1.7x on one tilted 45 degrees. A camera on a
-//   floor under a panel at R / h = 0.18: 9.5x.
+//   light reaches the image or the sensor directly, solid angle beats plain area however small
+//   the light, though it costs ~120 ns a sample more (an atan2, a sincos and a chain of roots).
+//   1 x 1 m panel, irradiance sensors in a black room, 16 384 spp: 11x the efficiency at
+//   R / h = 0.05, 0.1 and 0.2 on a plane facing the panel, 1.4-1.7x on one tilted 45 degrees. A
+//   camera on a floor under a panel at R / h = 0.18: 9.5x.
 // - Behind a diffuse bounce the path's other dimensions decide the noise, and the cheaper sample
 //   wins where the light is small. The Cornell box camera (16 spp), interleaved runs: solid angle
 //   at every vertex is 7% less efficient than the old rule (area at every vertex where
@@ -35,8 +36,9 @@
 //   1.5 m above a floor (R / h = 0.94) seen by a sensor through the floor had 4.9x the variance
 //   (tests/transport/test_closed_forms.cpp's "light seen after a diffuse bounce" with the panel
 //   at 1.5 m instead of 3 m: standard error 0.31 against 0.14 at 8192 spp), hence 0.5.
-// - The path tracer samples in solid angle also one diffuse bounce in (the first vertex a
-//   sensor's ray finds; PathSettings::behind_diffuse_bounces = 2): sensors facing a lit floor
+// - The path tracer samples in solid angle also one diffuse bounce in (84e3e25; Product where
+//   the light is small since a4fc8dc, below), the first vertex a sensor's ray finds
+//   (PathSettings::behind_diffuse_bounces = 2): sensors facing a lit floor
 //   (bench/scenes/sensors_over_lit_floor.json, R / h = 0.35 at the floor) see the light through
 //   that one bounce alone, and get 1.39-1.47x the efficiency; the Cornell box sensors
 //   0.97-0.985x and its camera 0.98-1.01x. Solid angle at every vertex: the same 1.47x on the
@@ -44,7 +46,7 @@
 // - LightSampling::Product (a4fc8dc), for those same vertices where the rectangle is small:
 //   area samples with a bilinear density through the corners' max(cos_r, 0.01) cos_l / d^2
 //   carry L A cos_r cos_l / (d^2 b), flatter still than solid angle's L Omega cos_r, at about
-//   0.6 of its cost. Against solid angle there: black-room sensors 3.2x (facing the panel) and
+//   0.6-0.7 of its cost. Against solid angle there: black-room sensors 3.2x (facing the panel) and
 //   23x (tilted 45 degrees), the camera over the floor 2.4-2.5x, the lit-floor sensors 1.05x,
 //   the Cornell box camera and sensors 1.0-1.05x. Behind two bounces plain area stays cheaper
 //   for the same noise (Product there: variance -0.7%, time +5% on the Cornell camera).
@@ -93,7 +95,8 @@ class Rectangle final : public Shape {
             const double t = sampleLinear(u2, w[0] + w[1], w[2] + w[3]);
             const double s = sampleLinear(u1, (1 - t) * w[0] + t * w[2], (1 - t) * w[1] + t * w[3]);
             const Vec3 p = origin_ + edge_u_ * s + edge_v_ * t;
-            return {p, normal_, bilinearPdf(s, t, w) / area_m2_ * areaToSolidAngle(ref, p)};
+            return {p, normal_,
+                    bilinearPdf(s, t, w) / area_m2_ * areaPerSolidAngle_m2_per_sr(ref, p, normal_)};
         }
         if (!right_angled_ || (how != LightSampling::SolidAngle && small(ref)))
             return Shape::sampleSolidAngle(ref, ref_normal, u1, u2, how);
@@ -114,7 +117,7 @@ class Rectangle final : public Shape {
             const Vec3 q = p - origin_;
             const double s = std::clamp(dot(q, u_hat_) / len_u_m_, 0.0, 1.0);
             const double t = std::clamp(dot(q, v_hat_) / len_v_m_, 0.0, 1.0);
-            return bilinearPdf(s, t, w) / area_m2_ * areaToSolidAngle(ref, p);
+            return bilinearPdf(s, t, w) / area_m2_ * areaPerSolidAngle_m2_per_sr(ref, p, normal_);
         }
         if (!right_angled_ || (how != LightSampling::SolidAngle && small(ref)))
             return Shape::pdfSolidAngle(ref, ref_normal, p, n, how);
@@ -183,12 +186,6 @@ class Rectangle final : public Shape {
         const double value =
             (1 - s) * (1 - t) * w[0] + s * (1 - t) * w[1] + (1 - s) * t * w[2] + s * t * w[3];
         return 4.0 * value / (w[0] + w[1] + w[2] + w[3]);
-    }
-    // d^2 / |cos theta_light| at p seen from ref (ref off the plane, so both are positive).
-    double areaToSolidAngle(const Vec3& ref, const Vec3& p) const {
-        const Vec3 d = p - ref;
-        const double d2 = dot(d, d);
-        return d2 * std::sqrt(d2) / std::abs(dot(normal_, d));
     }
 
     SphericalRectangle spherical(const Vec3& ref) const {

@@ -6,11 +6,7 @@
 
 namespace candela {
 
-namespace {
-
-// The area-to-solid-angle Jacobian d^2 / |cos theta| at `p` (normal `n`) seen from `ref`;
-// 0 when the point coincides with `ref` or is seen exactly edge-on (no solid angle there).
-double areaToSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n) {
+double areaPerSolidAngle_m2_per_sr(const Vec3& ref, const Vec3& p, const Vec3& n) {
     const Vec3 w = p - ref;
     const double d2 = lengthSquared(w);
     if (!(d2 > 0)) return 0.0;
@@ -19,18 +15,16 @@ double areaToSolidAngle(const Vec3& ref, const Vec3& p, const Vec3& n) {
     return d2 / cos_light;
 }
 
-}  // namespace
-
 ShapeSample Shape::sampleSolidAngle(const Vec3& ref, const Vec3&, double u1, double u2,
                                     LightSampling) const {
     ShapeSample s = sampleArea(u1, u2);
-    s.pdf *= areaToSolidAngle(ref, s.point, s.normal);  // 1/m2 * m2/sr = 1/sr
+    s.pdf *= areaPerSolidAngle_m2_per_sr(ref, s.point, s.normal);  // 1/m2 * m2/sr = 1/sr
     return s;
 }
 
 double Shape::pdfSolidAngle(const Vec3& ref, const Vec3&, const Vec3& p, const Vec3& n,
                             LightSampling) const {
-    return areaToSolidAngle(ref, p, n) / area_m2();
+    return areaPerSolidAngle_m2_per_sr(ref, p, n) / area_m2();
 }
 
 bool Shape::sphere(Vec3*, double*, bool*) const { return false; }

@@ -47,6 +47,11 @@ namespace candela {
 // receive from both sides (transmitting materials).
 enum class LightSampling { SolidAngle, Economical, Product };
 
+// The area-to-solid-angle Jacobian d^2 / |cos theta| (m2/sr) at `p` (normal `n`) seen from
+// `ref`: a pdf per m2 times it is a pdf per sr. 0 when the point coincides with `ref` or is seen
+// exactly edge-on (no solid angle there).
+double areaPerSolidAngle_m2_per_sr(const Vec3& ref, const Vec3& p, const Vec3& n);
+
 struct ShapeSample {
     Vec3 point;
     Vec3 normal;     // unit geometric normal at point (the side emission leaves from)

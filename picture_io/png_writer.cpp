@@ -22,10 +22,6 @@ struct PngErrorMessage {
     char text[256] = "";
     int write_errno = 0;  // of the fwrite that failed, else 0
 };
-struct PngSink {
-    std::FILE* file;
-    PngErrorMessage* error;
-};
 [[noreturn]] void keepPngError(png_structp png, png_const_charp message) {
     auto* m = static_cast<PngErrorMessage*>(png_get_error_ptr(png));
     std::snprintf(m->text, sizeof m->text, "%s%s%s", message ? message : "libpng error",
@@ -34,17 +30,14 @@ struct PngSink {
 }
 void ignorePngWarning(png_structp, png_const_charp) {}
 void writeBytes(png_structp png, png_bytep data, png_size_t length) {
-    auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
     errno = 0;
-    if (std::fwrite(data, 1, length, sink->file) != length) {
-        sink->error->write_errno = errno ? errno : EIO;
+    if (std::fwrite(data, 1, length, static_cast<std::FILE*>(png_get_io_ptr(png))) != length) {
+        static_cast<PngErrorMessage*>(png_get_error_ptr(png))->write_errno = errno ? errno : EIO;
         png_error(png, "Write Error");
     }
 }
-void flushBytes(png_structp png) {
-    // writePng flushes and checks the file itself after the last row.
-    (void)png;
-}
+// writePng flushes and checks the file itself after the last row.
+void flushBytes(png_structp) {}
 
 // Writes the whole PNG to `file`; false with *error set if libpng fails.
 bool writePngFile(std::FILE* file, const Rgb8Image& image, bool srgb_chunk,
@@ -66,8 +59,7 @@ bool writePngFile(std::FILE* file, const Rgb8Image& image, bool srgb_chunk,
         png_destroy_write_struct(&png, &info);
         return false;
     }
-    PngSink sink{file, error};
-    png_set_write_fn(png, &sink, writeBytes, flushBytes);
+    png_set_write_fn(png, file, writeBytes, flushBytes);
     png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     // The sRGB chunk (absolute colorimetric) with the gAMA (45455) and cHRM (Rec. 709, D65)

@@ -97,9 +97,9 @@ class Loader {
         if (auto* x = ctx_.find(v, "light_sampling")) {
             const std::string name = ctx_.string(*x, at.key("light_sampling"));
             if (name == "auto")
-                out_.behind_diffuse = LightSampling::Economical;
+                out_.light_sampling = LightSamplingRule::Auto;
             else if (name == "solid_angle")
-                out_.behind_diffuse = LightSampling::SolidAngle;
+                out_.light_sampling = LightSamplingRule::SolidAngle;
             else
                 ctx_.fail(at.key("light_sampling"), "unknown light sampling \"" + name +
                                                         "\" (known: \"auto\", \"solid_angle\")");
@@ -609,9 +609,9 @@ PathSettings pathSettings(const LoadedScene& s) {
     PathSettings p;
     p.max_depth = s.max_depth;
     p.sampler = s.sampler;
-    p.behind_diffuse = s.behind_diffuse;
-    // "solid_angle" is solid angle everywhere; "auto" keeps PathSettings' rule.
-    if (s.behind_diffuse == LightSampling::SolidAngle) p.before_diffuse = LightSampling::SolidAngle;
+    // "auto" keeps PathSettings' rule; "solid_angle" is solid angle everywhere.
+    if (s.light_sampling == LightSamplingRule::SolidAngle)
+        p.before_diffuse = p.behind_diffuse = LightSampling::SolidAngle;
     return p;
 }
 

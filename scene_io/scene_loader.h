@@ -36,6 +36,9 @@ struct OutputSpec {
     double png_exposure_EV = 0.0;
 };
 
+// render.light_sampling: PathSettings' rule, or solid angle at every vertex.
+enum class LightSamplingRule { Auto, SolidAngle };
+
 struct LoadedScene {
     std::string path;
     SpectralSettings spectral;
@@ -45,10 +48,10 @@ struct LoadedScene {
     int max_depth = 64;
     uint64_t seed = 0;
     SamplerKind sampler = SamplerKind::Sobol;  // "render": {"sampler": ...}
-    // "render": {"light_sampling": "auto" | "solid_angle"}: Economical here for "auto" (the rule
-    // of PathSettings: Product before two diffuse bounces, Economical behind), SolidAngle for
-    // solid angle at every vertex (pathSettings below sets both of PathSettings' fields).
-    LightSampling behind_diffuse = LightSampling::Economical;
+    // "render": {"light_sampling": "auto" | "solid_angle"}: PathSettings' rule (Product before
+    // two diffuse bounces, Economical behind), or solid angle at every vertex (pathSettings below
+    // sets PathSettings' two fields from it).
+    LightSamplingRule light_sampling = LightSamplingRule::Auto;
     std::optional<CameraSpec> camera;
     std::vector<SensorSpec> sensors;
     OutputSpec outputs;
@@ -60,9 +63,9 @@ struct LoadedScene {
     std::vector<std::string> warnings;
 };
 
-// The scene file's name of a light sampling (render.light_sampling): "auto" or "solid_angle".
-inline const char* lightSamplingName(LightSampling how) {
-    return how == LightSampling::SolidAngle ? "solid_angle" : "auto";
+// The scene file's name of a light sampling rule (render.light_sampling).
+inline const char* lightSamplingName(LightSamplingRule rule) {
+    return rule == LightSamplingRule::SolidAngle ? "solid_angle" : "auto";
 }
 
 // pbrt-v4 files (scene_io/pbrt_scene.h): whether unsupported statements and parameters are

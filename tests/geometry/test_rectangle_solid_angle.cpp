@@ -3,7 +3,8 @@
 // rectangle's directions, chi-square uniformity in solid angle (SphericalRectangle's map in every
 // view, and the rectangle's own choice of strategy: uniform in solid angle or, for
 // LightSampling::Economical when small seen from ref, in area), the deterministic fallback to area
-// sampling, and the variance it removes under a close, large panel.
+// sampling, and the variance it removes under a close, large panel; and LightSampling::Product
+// (area with the receiver-weighted bilinear density) against the test's own cell integrals.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -503,7 +504,7 @@ TEST_CASE("rectangle solid angle: the strategy is chosen from ref and the shape 
               Approx(omegaAt(1.3)).epsilon(1e-9));
         CHECK(1 / rect->pdfSolidAngle(above, kAnyNormal, {0.5, 0.5, 0}, {0, 0, 1}, economical) ==
               Approx(omegaAt(1.3)).epsilon(1e-9));
-        // SolidAngle (the default) keeps the solid angle however small: R / h = 0.07 here.
+        // SolidAngle keeps the solid angle however small: R / h = 0.07 here.
         const Vec3 far(0.3, 0.6, 10);
         CHECK(1 / rect->sampleSolidAngle(far, kAnyNormal, 0.25, 0.75, LightSampling::SolidAngle)
                       .pdf ==

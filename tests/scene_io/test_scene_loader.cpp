@@ -190,12 +190,12 @@ TEST_CASE("render.sampler: sobol by default, independent on request", "[io]") {
 }
 
 TEST_CASE("render.light_sampling: auto by default, solid_angle on request", "[io]") {
-    CHECK(load("{\"format\": \"candela/1\"}").behind_diffuse == LightSampling::Economical);
+    CHECK(load("{\"format\": \"candela/1\"}").light_sampling == LightSamplingRule::Auto);
     CHECK(load("{\"format\": \"candela/1\", \"render\": {\"light_sampling\": \"auto\"}}")
-              .behind_diffuse == LightSampling::Economical);
+              .light_sampling == LightSamplingRule::Auto);
     CHECK(load("{\"format\": \"candela/1\", \"render\": {\"light_sampling\": "
                "\"solid_angle\"}}")
-              .behind_diffuse == LightSampling::SolidAngle);
+              .light_sampling == LightSamplingRule::SolidAngle);
 }
 
 TEST_CASE("error lines point at the offending value", "[io]") {

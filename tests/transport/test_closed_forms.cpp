@@ -196,7 +196,7 @@ TEST_CASE("determinism: same seed, same image with 1 and 2 threads", "[statistic
                 REQUIRE(one.value(x, y, i) == two.value(x, y, i));
 }
 
-TEST_CASE("light seen after a diffuse bounce: both light samplings give the floor's closed form",
+TEST_CASE("light seen after a diffuse bounce: every light sampling gives the floor's closed form",
           "[statistical]") {
     // A 2 x 2 m Lambertian panel (L = 1 W/m2/sr/nm, facing down, absorbing) 3 m above a 20 x 20 m
     // floor of albedo rho; an irradiance sensor 1.2 m up faces the floor, so everything it gets
@@ -342,8 +342,9 @@ TEST_CASE("a tilted sensor whose horizon cuts a panel: E = L int max(cos_r, 0) c
           "[statistical]") {
     // A 2 x 2 m panel (L = 1 W/m2/sr/nm, facing down) 3 m above a sensor in an empty black world,
     // the sensor's normal tilted 80 degrees from the vertical, so its horizon crosses the panel
-    // 0.53 m from one edge: the receiver's cosine is not the light's, and is 0 over a strip of
-    // the panel (R / h = 0.47: LightSampling::Product at the sensor's own point, the default).
+    // at x = -0.03, near its middle: the receiver's cosine is not the light's, and is 0 over
+    // about half the panel (R / h = 0.47: LightSampling::Product at the sensor's own point, the
+    // default).
     // Expected value by the midpoint rule over 1000 x 1000 cells of the panel, written here.
     const double h = 3.0, a = 1.0, tilt = 80.0 * kPi / 180.0;
     const Vec3 p(0.5, 0, 0.2), n(std::sin(tilt), std::cos(tilt), 0);

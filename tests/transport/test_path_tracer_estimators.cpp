@@ -43,8 +43,9 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
     // ray toward it, and evaluate AreaLight::pdf at the hit exactly as the path tracer does
     // (previous vertex, Embree hit point, Embree geometric normal). Spheres seen from outside use
     // cone sampling, so every sample is on the near side; the far side has density 0. Both light
-    // samplings (the rectangle, R / h = 0.47 from ref, is sampled by area with Economical, by the
-    // receiver-weighted area density with Product, which takes ref's normal n in both calls).
+    // samplings (the rectangle, R / h = 0.47 from ref, is sampled by area with Economical and
+    // Product; Product's density itself is checked in test_rectangle_solid_angle.cpp; here it
+    // takes ref's normal n in both calls).
     Scene scene(visible());
     const Emission e{Spectrum::constant(1.0), true};
     TriangleMesh tet;
@@ -258,5 +259,40 @@ TEST_CASE("sensors are deterministic: same seed, same numbers with 1 and 2 threa
         REQUIRE(one.radiometric[i] == two.radiometric[i]);
         REQUIRE(one.photometric[i] == two.photometric[i]);
         REQUIRE(one.spectral[i] == two.spectral[i]);
+    }
+}
+
+TEST_CASE("light sampling by bounce: Product before two diffuse bounces, plain area behind",
+          "[analytic]") {
+    // Sensors 1 m above a grey floor, facing it, beside a grey wall, under a 1 x 1 m panel 2 m up
+    // (R / h < 0.5 from the floor and the wall's lower part). The default rule against Product
+    // at every vertex: with max_depth 2 only the vertices one bounce in (the floor, the wall)
+    // sample the panel, so the two must agree to the bit; with max_depth 3 the vertices two
+    // bounces in sample it too, by plain area under the default, and the results must differ.
+    // Fails if plain area started a bounce early or Product ran a bounce late.
+    Scene scene(visible());
+    const Material* grey = diffuse(scene, 0.5);
+    scene.addShape(makeRectangle({-5, 0, -5}, {0, 0, 10}, {10, 0, 0}), grey);
+    scene.addShape(makeRectangle({3, 0, -5}, {0, 3, 0}, {0, 0, 10}), grey);
+    scene.addShape(makeRectangle({-0.5, 2, -0.5}, {1, 0, 0}, {0, 0, 1}), nullptr,
+                   Emission{Spectrum::constant(1.0), false});
+    scene.commit();
+    SensorSpec s;
+    s.name = "down";
+    s.normal = {0, -1, 0};
+    s.points = {{0, 1, 0}, {0.5, 1, 0}, {2, 1, 0.5}};
+    for (const int depth : {2, 3}) {
+        std::vector<double> results[2];
+        for (int k = 0; k < 2; ++k) {
+            SensorSettings settings;
+            settings.spp = 256;
+            settings.seed = 7;
+            settings.path.max_depth = depth;
+            if (k == 1) settings.path.behind_diffuse = LightSampling::Product;
+            results[k] = evaluateSensors(scene, {s}, settings).at(0).radiometric;
+        }
+        INFO("max_depth " << depth << ": " << results[0][0] << " against " << results[1][0]);
+        CHECK(results[0][0] > 0);
+        CHECK((results[0] == results[1]) == (depth == 2));
     }
 }
