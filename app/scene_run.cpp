@@ -13,7 +13,6 @@ void validateOverrides(const RunOverrides& o) {
     if (o.threads < 0) throw InputError("--threads must not be negative");
 }
 
-
 int effectiveSpp(const LoadedScene& s, const RunOverrides& o) { return o.spp ? *o.spp : s.spp; }
 uint64_t effectiveSeed(const LoadedScene& s, const RunOverrides& o) {
     return o.seed ? *o.seed : s.seed;

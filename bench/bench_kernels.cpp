@@ -145,29 +145,22 @@ int main(int argc, char** argv) {
     for (int i = 0; i < calls; ++i)
         if (half_diagonal_m < 0.5 * std::abs(dot(points[i] - corner, panel_normal)))
             far_points.push_back(i);
-    add("AreaLight::sample by area (Economical, points with R / h < 0.5)",
-        static_cast<int>(far_points.size()), [&](int k) {
+    // The three strategies at those points, a receiver facing the panel (only Product reads it).
+    const auto at_far_points = [&](LightSampling how) {
+        return [&, how](int k) {
             const int i = far_points[k];
             const LightSample ls =
-                light->sample(points[i], z, wls[i], us[i].u, us[i].v, LightSampling::Economical);
+                light->sample(points[i], -panel_normal, wls[i], us[i].u, us[i].v, how);
             return ls.pdf + ls.radiance[0];
-        });
-    add("AreaLight::sample in solid angle (the same points)", static_cast<int>(far_points.size()),
-        [&](int k) {
-            const int i = far_points[k];
-            const LightSample ls =
-                light->sample(points[i], z, wls[i], us[i].u, us[i].v, LightSampling::SolidAngle);
-            return ls.pdf + ls.radiance[0];
-        });
-    // The same points with LightSampling::Product (receiver normal facing the panel): the
-    // bilinear receiver-weighted area density.
-    add("AreaLight::sample by Product (the same points)", static_cast<int>(far_points.size()),
-        [&](int k) {
-            const int i = far_points[k];
-            const LightSample ls = light->sample(points[i], -panel_normal, wls[i], us[i].u, us[i].v,
-                                                 LightSampling::Product);
-            return ls.pdf + ls.radiance[0];
-        });
+        };
+    };
+    const int far = static_cast<int>(far_points.size());
+    add("AreaLight::sample by area (Economical, points with R / h < 0.5)", far,
+        at_far_points(LightSampling::Economical));
+    add("AreaLight::sample in solid angle (the same points)", far,
+        at_far_points(LightSampling::SolidAngle));
+    add("AreaLight::sample by Product (bilinear, receiver-weighted; the same points)", far,
+        at_far_points(LightSampling::Product));
     add("cosine-weighted hemisphere direction", calls, [&](int i) {
         const Vec3 w = sampleCosineHemisphere(us[i].u, us[i].v);
         return w.x + w.y + w.z;

@@ -54,6 +54,7 @@
 #include <cmath>
 #include <memory>
 
+#include "geometry/sampling.h"
 #include "geometry/shape.h"
 #include "geometry/shape_checks.h"
 #include "geometry/spherical_rectangle.h"
@@ -88,15 +89,14 @@ class Rectangle final : public Shape {
 
     ShapeSample sampleSolidAngle(const Vec3& ref, const Vec3& ref_normal, double u1, double u2,
                                  LightSampling how) const override {
-        double w[4];
-        if (how == LightSampling::Product && right_angled_ && small(ref) &&
-            cornerWeights(ref, ref_normal, w)) {
-            // The bilinear density's marginal in t, then s given t: each linear in its variable.
-            const double t = sampleLinear(u2, w[0] + w[1], w[2] + w[3]);
-            const double s = sampleLinear(u1, (1 - t) * w[0] + t * w[2], (1 - t) * w[1] + t * w[3]);
+        double w_per_m2[4];
+        if (productWeights(ref, ref_normal, how, w_per_m2)) {
+            double s = 0, t = 0;
+            sampleBilinear(u1, u2, w_per_m2, &s, &t);
             const Vec3 p = origin_ + edge_u_ * s + edge_v_ * t;
             return {p, normal_,
-                    bilinearPdf(s, t, w) / area_m2_ * areaPerSolidAngle_m2_per_sr(ref, p, normal_)};
+                    bilinearPdf(s, t, w_per_m2) / area_m2_ *
+                        areaPerSolidAngle_m2_per_sr(ref, p, normal_)};
         }
         if (!right_angled_ || (how != LightSampling::SolidAngle && small(ref)))
             return Shape::sampleSolidAngle(ref, ref_normal, u1, u2, how);
@@ -111,13 +111,13 @@ class Rectangle final : public Shape {
 
     double pdfSolidAngle(const Vec3& ref, const Vec3& ref_normal, const Vec3& p, const Vec3& n,
                          LightSampling how) const override {
-        double w[4];
-        if (how == LightSampling::Product && right_angled_ && small(ref) &&
-            cornerWeights(ref, ref_normal, w)) {
+        double w_per_m2[4];
+        if (productWeights(ref, ref_normal, how, w_per_m2)) {
             const Vec3 q = p - origin_;
             const double s = std::clamp(dot(q, u_hat_) / len_u_m_, 0.0, 1.0);
             const double t = std::clamp(dot(q, v_hat_) / len_v_m_, 0.0, 1.0);
-            return bilinearPdf(s, t, w) / area_m2_ * areaPerSolidAngle_m2_per_sr(ref, p, normal_);
+            return bilinearPdf(s, t, w_per_m2) / area_m2_ *
+                   areaPerSolidAngle_m2_per_sr(ref, p, normal_);
         }
         if (!right_angled_ || (how != LightSampling::SolidAngle && small(ref)))
             return Shape::pdfSolidAngle(ref, ref_normal, p, n, how);
@@ -157,11 +157,15 @@ class Rectangle final : public Shape {
         return half_diagonal2_m2_ < kAreaSamplingBelow * kAreaSamplingBelow * h * h;
     }
 
-    // Product's weights at the corners (s, t) = (0, 0), (1, 0), (0, 1), (1, 1): the irradiance
-    // integrand's geometric factor per unit area, max(cos_r, 0.01) cos_l / d^2, with cos_r about
-    // ref_normal and cos_l about the rectangle's normal (all positive: ref is off the plane).
-    // False if they are not all positive and finite (a ref some 1e100 m away: then plain area).
-    bool cornerWeights(const Vec3& ref, const Vec3& ref_normal, double w[4]) const {
+    // Product's weights at the corners (s, t) = (0, 0), (1, 0), (0, 1), (1, 1), in 1/m2: the
+    // irradiance integrand's geometric factor per unit area, max(cos_r, 0.01) cos_l / d^2, with
+    // cos_r about ref_normal and cos_l about the rectangle's normal (all positive: ref is off the
+    // plane). False where Product does not apply (another strategy, a skewed parallelogram, a
+    // rectangle not small from ref) or the weights are not all positive and finite (a ref some
+    // 1e100 m away): then the caller falls back exactly as sampling does.
+    bool productWeights(const Vec3& ref, const Vec3& ref_normal, LightSampling how,
+                        double w_per_m2[4]) const {
+        if (how != LightSampling::Product || !right_angled_ || !small(ref)) return false;
         const Vec3 corners[4] = {origin_, origin_ + edge_u_, origin_ + edge_v_,
                                  origin_ + edge_u_ + edge_v_};
         bool positive = true;
@@ -169,23 +173,10 @@ class Rectangle final : public Shape {
             const Vec3 d = corners[i] - ref;
             const double d2 = dot(d, d), inverse_d = 1.0 / std::sqrt(d2);
             const double cos_r = std::max(kMinReceiverCos, dot(ref_normal, d) * inverse_d);
-            w[i] = cos_r * std::abs(dot(normal_, d)) * inverse_d / d2;
-            positive = positive && w[i] > 0 && std::isfinite(w[i]);
+            w_per_m2[i] = cos_r * std::abs(dot(normal_, d)) * inverse_d / d2;
+            positive = positive && w_per_m2[i] > 0 && std::isfinite(w_per_m2[i]);
         }
         return positive;
-    }
-    // x in [0, 1) with density proportional to a (1 - x) + b x (a, b >= 0, not both 0): the root
-    // in [0, 1] of its CDF, a x + (b - a) x^2 / 2 = u (a + b) / 2, written without the
-    // cancellation of the textbook root when a and b are close.
-    static double sampleLinear(double u, double a, double b) {
-        const double x = u * (a + b) / (a + std::sqrt(a * a + u * (b * b - a * a)));
-        return std::min(x, std::nextafter(1.0, 0.0));
-    }
-    // The bilinear density through the corner weights on [0, 1]^2 (mean 1).
-    static double bilinearPdf(double s, double t, const double w[4]) {
-        const double value =
-            (1 - s) * (1 - t) * w[0] + s * (1 - t) * w[1] + (1 - s) * t * w[2] + s * t * w[3];
-        return 4.0 * value / (w[0] + w[1] + w[2] + w[3]);
     }
 
     SphericalRectangle spherical(const Vec3& ref) const {

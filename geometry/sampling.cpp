@@ -74,4 +74,25 @@ void sampleUniformTriangle(double u1, double u2, double* b0, double* b1) {
     *b1 = u2 * su;
 }
 
+double sampleLinear(double u, double a, double b) {
+    // The root in [0, 1] of the CDF, a x + (b - a) x^2 / 2 = u (a + b) / 2, written without the
+    // cancellation of the textbook root when a and b are close.
+    const double denominator = a + std::sqrt(a * a + u * (b * b - a * a));
+    if (!(denominator > 0)) return 0.0;  // a = 0 and u = 0: the density's zero end
+    return std::min(u * (a + b) / denominator, std::nextafter(1.0, 0.0));
+}
+
+void sampleBilinear(double u1, double u2, const double w[4], double* s, double* t) {
+    // Integrating over s leaves a density in t linear between w00 + w10 and w01 + w11; given t,
+    // the density in s is linear between the two edges' values at t.
+    *t = sampleLinear(u2, w[0] + w[1], w[2] + w[3]);
+    *s = sampleLinear(u1, (1 - *t) * w[0] + *t * w[2], (1 - *t) * w[1] + *t * w[3]);
+}
+
+double bilinearPdf(double s, double t, const double w[4]) {
+    const double value =
+        (1 - s) * (1 - t) * w[0] + s * (1 - t) * w[1] + (1 - s) * t * w[2] + s * t * w[3];
+    return 4.0 * value / (w[0] + w[1] + w[2] + w[3]);
+}
+
 }  // namespace candela

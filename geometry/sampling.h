@@ -34,4 +34,12 @@ inline double uniformConePdf(double cos_theta_max) {
 // Uniform barycentrics (b0, b1) on a triangle (Heitz 2019's low-distortion map or the sqrt map).
 void sampleUniformTriangle(double u1, double u2, double* b0, double* b1);
 
+// x in [0, 1) with density proportional to a (1 - x) + b x (a, b >= 0, not both 0).
+double sampleLinear(double u, double a, double b);
+// (s, t) in [0, 1)^2 with the bilinear density through the corner values w at (s, t) = (0, 0),
+// (1, 0), (0, 1), (1, 1) (all >= 0, sum > 0): t from its marginal, then s given t. Its density,
+// mean 1 over the square, is bilinearPdf.
+void sampleBilinear(double u1, double u2, const double w[4], double* s, double* t);
+double bilinearPdf(double s, double t, const double w[4]);
+
 }  // namespace candela

@@ -77,6 +77,19 @@ std::string SceneContext::string(const nlohmann::json& v, const JsonLoc& at) con
     return v.get<std::string>();
 }
 
+int SceneContext::choice(const nlohmann::json& v, const JsonLoc& at, const char* what,
+                         std::initializer_list<const char*> names) const {
+    const std::string s = string(v, at);
+    int i = 0;
+    std::string known;
+    for (const char* name : names) {
+        if (s == name) return i;
+        known += std::string(known.empty() ? "\"" : ", \"") + name + "\"";
+        ++i;
+    }
+    fail(at, "unknown " + std::string(what) + " \"" + s + "\" (known: " + known + ")");
+}
+
 Vec3 SceneContext::vec3(const nlohmann::json& v, const JsonLoc& at) const {
     if (!v.is_array() || v.size() != 3) fail(at, "expected an array of three numbers [x, y, z]");
     return {number(v[0], at.index(0)), number(v[1], at.index(1)), number(v[2], at.index(2))};

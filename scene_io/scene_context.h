@@ -47,6 +47,10 @@ class SceneContext {
     int integer(const nlohmann::json& v, const JsonLoc& at, int min_value, int max_value) const;
     bool boolean(const nlohmann::json& v, const JsonLoc& at) const;
     std::string string(const nlohmann::json& v, const JsonLoc& at) const;
+    // The index of the string among `names`; else fails with 'unknown <what> "x" (known: "a",
+    // "b")'.
+    int choice(const nlohmann::json& v, const JsonLoc& at, const char* what,
+               std::initializer_list<const char*> names) const;
     Vec3 vec3(const nlohmann::json& v, const JsonLoc& at) const;
     Vec3 direction(const nlohmann::json& v, const JsonLoc& at) const;  // non-zero, normalised
 

@@ -84,26 +84,16 @@ class Loader {
             out_.max_depth = ctx_.integer(*x, at.key("max_depth"), 0, 100000);
         if (auto* x = ctx_.find(v, "seed"))
             out_.seed = static_cast<uint64_t>(ctx_.integer(*x, at.key("seed"), 0, 2147483647));
-        if (auto* x = ctx_.find(v, "sampler")) {
-            const std::string name = ctx_.string(*x, at.key("sampler"));
-            if (name == "sobol")
-                out_.sampler = SamplerKind::Sobol;
-            else if (name == "independent")
-                out_.sampler = SamplerKind::Independent;
-            else
-                ctx_.fail(at.key("sampler"),
-                          "unknown sampler \"" + name + "\" (known: \"sobol\", \"independent\")");
-        }
-        if (auto* x = ctx_.find(v, "light_sampling")) {
-            const std::string name = ctx_.string(*x, at.key("light_sampling"));
-            if (name == "auto")
-                out_.light_sampling = LightSamplingRule::Auto;
-            else if (name == "solid_angle")
-                out_.light_sampling = LightSamplingRule::SolidAngle;
-            else
-                ctx_.fail(at.key("light_sampling"), "unknown light sampling \"" + name +
-                                                        "\" (known: \"auto\", \"solid_angle\")");
-        }
+        if (auto* x = ctx_.find(v, "sampler"))
+            out_.sampler =
+                ctx_.choice(*x, at.key("sampler"), "sampler", {"sobol", "independent"}) == 0
+                    ? SamplerKind::Sobol
+                    : SamplerKind::Independent;
+        if (auto* x = ctx_.find(v, "light_sampling"))
+            out_.light_sampling = ctx_.choice(*x, at.key("light_sampling"), "light sampling",
+                                              {"auto", "solid_angle"}) == 0
+                                      ? LightSamplingRule::Auto
+                                      : LightSamplingRule::SolidAngle;
     }
 
     void camera(const json& v, const JsonLoc& at) {

@@ -15,7 +15,7 @@ using candela::test::Rng;
 
 namespace {
 
-constexpr int kChiSquareTests = 7;
+constexpr int kChiSquareTests = 8;
 constexpr double kAlpha = 0.01 / kChiSquareTests;
 constexpr int kSamples = 100000;
 constexpr int kBinsX = 10, kBinsPhi = 20;
@@ -174,4 +174,61 @@ TEST_CASE("Incomplete gamma matches chi-square tables", "[analytic]") {
     CHECK(candela::test::upperIncompleteGammaQ(0.5, 3.841459 / 2) == Approx(0.05).epsilon(1e-4));
     CHECK(candela::test::upperIncompleteGammaQ(5, 18.307038 / 2) == Approx(0.05).epsilon(1e-4));
     CHECK(candela::test::upperIncompleteGammaQ(99.5, 232.9118 / 2) == Approx(0.05).epsilon(1e-3));
+}
+
+TEST_CASE("sampleLinear inverts the linear density's CDF: closed forms at the special cases",
+          "[analytic]") {
+    // Density a (1 - x) + b x normalised: a = b is uniform (x = u), a = 0 is 2x (x = sqrt(u)),
+    // b = 0 is 2 (1 - x) (x = 1 - sqrt(1 - u)); in general the CDF (a x + (b - a) x^2 / 2) /
+    // ((a + b) / 2) at the sample returns u.
+    for (const double u : {0.0, 1e-9, 0.1, 0.37, 0.5, 0.9, 1.0 - 1e-12}) {
+        INFO("u = " << u);
+        CHECK(sampleLinear(u, 2.0, 2.0) == Approx(u).margin(1e-15));
+        CHECK(sampleLinear(u, 0.0, 3.0) == Approx(std::sqrt(u)).margin(1e-15));
+        CHECK(sampleLinear(u, 3.0, 0.0) == Approx(1.0 - std::sqrt(1.0 - u)).margin(1e-12));
+        for (const auto& [a, b] : {std::pair{0.2, 5.0}, {5.0, 0.2}, {1.0, 1.0 + 1e-9}}) {
+            const double x = sampleLinear(u, a, b);
+            CHECK(x >= 0.0);
+            CHECK(x < 1.0);
+            CHECK((a * x + (b - a) * x * x / 2) / ((a + b) / 2) == Approx(u).margin(1e-12));
+        }
+    }
+}
+
+TEST_CASE("sampleBilinear draws bilinearPdf (chi-square on a 10 x 10 grid)", "[statistical]") {
+    // Cell probabilities from the bilinear interpolant's closed-form integrals: over [s0, s1] x
+    // [t0, t1] it is the sum of w_k times products of int (1 - x) dx or int x dx.
+    const double w[4] = {0.3, 2.0, 1.1, 0.05};
+    const double sum = w[0] + w[1] + w[2] + w[3];
+    auto down = [](double a, double b) { return (b - a) - (b * b - a * a) / 2; };
+    auto up = [](double a, double b) { return (b * b - a * a) / 2; };
+    const int grid = 10, n = 200000;
+    std::vector<double> expected(grid * grid), observed(grid * grid, 0.0);
+    for (int i = 0; i < grid; ++i)
+        for (int j = 0; j < grid; ++j) {
+            const double s0 = double(i) / grid, s1 = double(i + 1) / grid;
+            const double t0 = double(j) / grid, t1 = double(j + 1) / grid;
+            expected[i * grid + j] =
+                4 *
+                (down(s0, s1) * down(t0, t1) * w[0] + up(s0, s1) * down(t0, t1) * w[1] +
+                 down(s0, s1) * up(t0, t1) * w[2] + up(s0, s1) * up(t0, t1) * w[3]) /
+                sum;
+        }
+    Rng rng(77);
+    for (int k = 0; k < n; ++k) {
+        double s = 0, t = 0;
+        sampleBilinear(rng.uniform(), rng.uniform(), w, &s, &t);
+        REQUIRE(s >= 0);
+        REQUIRE(s < 1);
+        REQUIRE(t >= 0);
+        REQUIRE(t < 1);
+        observed[std::min(grid - 1, int(s * grid)) * grid + std::min(grid - 1, int(t * grid))] += 1;
+    }
+    // The density at the corners is 4 w / sum (mean 1 over the square).
+    CHECK(bilinearPdf(0, 0, w) == Approx(4 * w[0] / sum));
+    CHECK(bilinearPdf(1, 1, w) == Approx(4 * w[3] / sum));
+    CHECK(bilinearPdf(0.5, 0.5, w) == Approx(1.0));
+    const auto chi = candela::test::chiSquare(observed, expected, n);
+    INFO("chi2 " << chi.statistic << " dof " << chi.dof << " p " << chi.p_value);
+    CHECK(chi.p_value > kAlpha);
 }
