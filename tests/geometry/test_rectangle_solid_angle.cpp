@@ -409,20 +409,7 @@ TEST_CASE("rectangle Product: samples follow the bilinear density of the corner 
                     s * t * w[3]) /
                    sum_w;
         };
-        // int (1 - x) dx and int x dx over [a, b].
-        auto down = [](double a, double b) { return (b - a) - (b * b - a * a) / 2; };
-        auto up = [](double a, double b) { return (b * b - a * a) / 2; };
-        std::vector<double> expected(grid * grid);
-        for (int i = 0; i < grid; ++i)
-            for (int j = 0; j < grid; ++j) {
-                const double s0 = double(i) / grid, s1 = double(i + 1) / grid;
-                const double t0 = double(j) / grid, t1 = double(j + 1) / grid;
-                expected[i * grid + j] =
-                    4 *
-                    (down(s0, s1) * down(t0, t1) * w[0] + up(s0, s1) * down(t0, t1) * w[1] +
-                     down(s0, s1) * up(t0, t1) * w[2] + up(s0, s1) * up(t0, t1) * w[3]) /
-                    sum_w;
-            }
+        const std::vector<double> expected = candela::test::bilinearCellProbabilities(w, grid);
         Rng rng(seed++);
         double worst_pdf = 0;
         const candela::test::ChiSquare chi =

@@ -196,24 +196,12 @@ TEST_CASE("sampleLinear inverts the linear density's CDF: closed forms at the sp
 }
 
 TEST_CASE("sampleBilinear draws bilinearPdf (chi-square on a 10 x 10 grid)", "[statistical]") {
-    // Cell probabilities from the bilinear interpolant's closed-form integrals: over [s0, s1] x
-    // [t0, t1] it is the sum of w_k times products of int (1 - x) dx or int x dx.
+    // Cell probabilities from the bilinear interpolant's closed-form integrals (test_util.h).
     const double w[4] = {0.3, 2.0, 1.1, 0.05};
     const double sum = w[0] + w[1] + w[2] + w[3];
-    auto down = [](double a, double b) { return (b - a) - (b * b - a * a) / 2; };
-    auto up = [](double a, double b) { return (b * b - a * a) / 2; };
     const int grid = 10, n = 200000;
-    std::vector<double> expected(grid * grid), observed(grid * grid, 0.0);
-    for (int i = 0; i < grid; ++i)
-        for (int j = 0; j < grid; ++j) {
-            const double s0 = double(i) / grid, s1 = double(i + 1) / grid;
-            const double t0 = double(j) / grid, t1 = double(j + 1) / grid;
-            expected[i * grid + j] =
-                4 *
-                (down(s0, s1) * down(t0, t1) * w[0] + up(s0, s1) * down(t0, t1) * w[1] +
-                 down(s0, s1) * up(t0, t1) * w[2] + up(s0, s1) * up(t0, t1) * w[3]) /
-                sum;
-        }
+    const std::vector<double> expected = candela::test::bilinearCellProbabilities(w, grid);
+    std::vector<double> observed(grid * grid, 0.0);
     Rng rng(77);
     for (int k = 0; k < n; ++k) {
         double s = 0, t = 0;

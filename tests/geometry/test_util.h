@@ -98,6 +98,29 @@ inline ChiSquare chiSquare(const std::vector<double>& observed,
     return r;
 }
 
+// The probability of each cell of a grid x grid split of [0, 1]^2 (index s_cell * grid + t_cell)
+// under the bilinear density through corner values w at (s, t) = (0, 0), (1, 0), (0, 1), (1, 1),
+// normalised: over [s0, s1] x [t0, t1] the interpolant integrates to the sum of w_k times
+// products of int (1 - x) dx = (x1 - x0) - (x1^2 - x0^2) / 2 and int x dx = (x1^2 - x0^2) / 2,
+// written out here apart from geometry/sampling.cpp.
+inline std::vector<double> bilinearCellProbabilities(const double w[4], int grid) {
+    const double sum = w[0] + w[1] + w[2] + w[3];
+    auto down = [](double a, double b) { return (b - a) - (b * b - a * a) / 2; };
+    auto up = [](double a, double b) { return (b * b - a * a) / 2; };
+    std::vector<double> p(static_cast<size_t>(grid) * grid);
+    for (int i = 0; i < grid; ++i)
+        for (int j = 0; j < grid; ++j) {
+            const double s0 = double(i) / grid, s1 = double(i + 1) / grid;
+            const double t0 = double(j) / grid, t1 = double(j + 1) / grid;
+            p[i * grid + j] =
+                4 *
+                (down(s0, s1) * down(t0, t1) * w[0] + up(s0, s1) * down(t0, t1) * w[1] +
+                 down(s0, s1) * up(t0, t1) * w[2] + up(s0, s1) * up(t0, t1) * w[3]) /
+                sum;
+        }
+    return p;
+}
+
 // Asserts that `f()` throws InputError and that its message contains `needle`.
 template <class F>
 void requireInputError(F&& f, const std::string& needle) {
