@@ -58,7 +58,8 @@ std::map<std::string, std::string> runIdentity(const LoadedScene& s, const RunOv
     id["light_sampling"] =
         s.light_sampling == LightSamplingRule::SolidAngle
             ? std::string(lightSamplingName(s.light_sampling))
-            : std::string(lightSamplingName(s.light_sampling)) + ", product before bounce " +
+            : std::string(lightSamplingName(s.light_sampling)) +
+                  ", product (two-sided on transmitting surfaces) before bounce " +
                   std::to_string(pathSettings(s).behind_diffuse_bounces) + ", area from it";
     id["max_depth"] = std::to_string(s.max_depth);
     id["wavelengths_per_sample"] = std::to_string(s.spectral.wavelengths_per_sample);

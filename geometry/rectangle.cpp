@@ -159,20 +159,25 @@ class Rectangle final : public Shape {
 
     // Product's weights at the corners (s, t) = (0, 0), (1, 0), (0, 1), (1, 1), in 1/m2: the
     // irradiance integrand's geometric factor per unit area, max(cos_r, 0.01) cos_l / d^2, with
-    // cos_r about ref_normal and cos_l about the rectangle's normal (all positive: ref is off the
-    // plane). False where Product does not apply (another strategy, a skewed parallelogram, a
-    // rectangle not small from ref) or the weights are not all positive and finite (a ref some
-    // 1e100 m away): then the caller falls back exactly as sampling does.
+    // cos_r about ref_normal (|cos_r| for ProductTwoSided) and cos_l about the rectangle's normal
+    // (all positive: ref is off the plane). False where Product does not apply (another
+    // strategy, a skewed parallelogram, a rectangle not small from ref) or the weights are not
+    // all positive and finite (a ref some 1e100 m away): then the caller falls back exactly as
+    // sampling does.
     bool productWeights(const Vec3& ref, const Vec3& ref_normal, LightSampling how,
                         double w_per_m2[4]) const {
-        if (how != LightSampling::Product || !right_angled_ || !small(ref)) return false;
+        const bool two_sided = how == LightSampling::ProductTwoSided;
+        if ((how != LightSampling::Product && !two_sided) || !right_angled_ || !small(ref))
+            return false;
         const Vec3 corners[4] = {origin_, origin_ + edge_u_, origin_ + edge_v_,
                                  origin_ + edge_u_ + edge_v_};
         bool positive = true;
         for (int i = 0; i < 4; ++i) {
             const Vec3 d = corners[i] - ref;
             const double d2 = dot(d, d), inverse_d = 1.0 / std::sqrt(d2);
-            const double cos_r = std::max(kMinReceiverCos, dot(ref_normal, d) * inverse_d);
+            const double cos_r_signed = dot(ref_normal, d) * inverse_d;
+            const double cos_r =
+                std::max(kMinReceiverCos, two_sided ? std::abs(cos_r_signed) : cos_r_signed);
             w_per_m2[i] = cos_r * std::abs(dot(normal_, d)) * inverse_d / d2;
             positive = positive && w_per_m2[i] > 0 && std::isfinite(w_per_m2[i]);
         }

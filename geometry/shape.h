@@ -42,10 +42,11 @@ namespace candela {
 //   (about `ref_normal`, floored at 0.01) times cos(theta_light) / d^2 at its four corners: nearly
 //   the whole irradiance integrand, at about 0.6 of a spherical rectangle's cost; solid angle
 //   elsewhere. For the camera's and sensors' own vertices and those one diffuse bounce in.
-// Only Product reads the receiving normal `ref_normal`; the other strategies ignore it. A zero
-// `ref_normal` leaves the receiver's cosine out (every corner's taken as 0.01): for surfaces that
-// receive from both sides (transmitting materials).
-enum class LightSampling { SolidAngle, Economical, Product };
+// - ProductTwoSided: Product for a receiver that takes light from both sides of `ref_normal`
+//   (a transmitting material): |cos(theta)| at the corners, still floored at 0.01.
+// Only the Product strategies read the receiving normal `ref_normal`; the others ignore it. A
+// zero `ref_normal` leaves the receiver's cosine out (every corner's taken as 0.01).
+enum class LightSampling { SolidAngle, Economical, Product, ProductTwoSided };
 
 // The area-to-solid-angle Jacobian d^2 / |cos theta| (m2/sr) at `p` (normal `n`) seen from
 // `ref`: a pdf per m2 times it is a pdf per sr. 0 when the point coincides with `ref` or is seen

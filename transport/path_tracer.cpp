@@ -72,10 +72,13 @@ bool sidesAgree(const Vec3& wo_local, const Vec3& wi_local, double wo_dot_ng, do
     return shading_reflects == geometric_reflects;
 }
 
-// The receiving normal LightSampling::Product shapes its density with: the shading normal, or
-// none (zero) for a transmitting material, which receives light from both sides.
-Vec3 receivingNormal(const Material& material, const Vec3& shading_normal) {
-    return material.transmits() ? Vec3() : shading_normal;
+// The light sampling at a vertex of `material` where the path's rule says `how`: a transmitting
+// material receives light from both sides of its shading normal, so Product weighs the light's
+// corners by |cos| there (LightSampling::ProductTwoSided). Opaque ones receive on the side the
+// path is on, which their shading normal faces (makeVertex).
+LightSampling receivingSampling(const Material& material, LightSampling how) {
+    return how == LightSampling::Product && material.transmits() ? LightSampling::ProductTwoSided
+                                                                 : how;
 }
 
 }  // namespace
@@ -159,8 +162,7 @@ SampledSpectrum PathTracer::directLight(const Vertex& v, const SpectrumTexture* 
     for (const auto& light : scene_.lights()) {
         const Sample2D u = sampler.get2D();  // drawn always: dimensions stay aligned
         if (skip_delta && light->isDelta()) continue;
-        const LightSample s =
-            light->sample(v.p, receivingNormal(*v.material, v.shading.n), wl, u.u, u.v, how);
+        const LightSample s = light->sample(v.p, v.shading.n, wl, u.u, u.v, how);
         if (!(s.pdf > 0) || s.radiance.isZero()) continue;
         const Vec3 wi = v.shading.toLocal(s.wi);
         if (!sidesAgree(v.wo, wi, v.wo_dot_ng, dot(v.ng, s.wi))) continue;
@@ -192,7 +194,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
     // pdf of the direction it sampled, and whether that was a delta lobe (then no MIS).
     bool have_prev = from != nullptr;
     Vec3 prev_p = from ? from->p : Vec3();
-    Vec3 prev_n = from ? receivingNormal(*from->material, from->shading.n) : Vec3();
+    Vec3 prev_n = from ? from->shading.n : Vec3();
     double prev_pdf = from_pdf;
     bool prev_specular = from_specular;
     LightSampling prev_how = from_how;  // the light sampling at the previous vertex
@@ -242,7 +244,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
 
         cone = cone.after(hit.t);  // where it meets this surface, and where the next ray starts
         const Vertex vertex = makeVertex(hit, m, wo, cone.width_m);
-        const LightSampling how = lightSamplingAt(diffuse_bounces);
+        const LightSampling how = receivingSampling(*m, lightSamplingAt(diffuse_bounces));
         BsdfSample bs;
         double u_rr;
         if (m->passesShadowRays()) {
@@ -296,7 +298,7 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
         ray = spawnRay(hit.point, hit.normal, wi_world, INFINITY);
         have_prev = true;
         prev_p = hit.point;
-        prev_n = receivingNormal(*m, vertex.shading.n);
+        prev_n = vertex.shading.n;
         prev_pdf = bs.pdf;
         prev_specular = isSpecular(bs.flags);
         prev_how = how;

@@ -349,15 +349,18 @@ TEST_CASE("rectangle Product: samples follow the bilinear density of the corner 
     // LightSampling::Product where the half-diagonal is below half the distance from the plane:
     // by area with density 4 b(s, t) / sum(w) on the rectangle's parameters, b the bilinear
     // interpolation of the corner weights w = max(0.01, cos_r) cos_l / d^2 (cos_r about the
-    // receiving normal). The test writes w and the cells' integrals of b out on its own, runs a
-    // chi-square test of the samples over a 12 x 12 grid, and checks each sample's pdf per sr
-    // against b, d^2 / cos_l and pdfSolidAngle. Receivers facing the light, tilted 60 degrees,
-    // nearly edge-on (two corners below the horizon: the 0.01 floor), facing away (every corner
-    // floored), and behind the rectangle (a two-sided light seen from its back); the unit square
-    // and a rotated 0.3 x 1.7 m rectangle, where s and t have different lengths.
+    // receiving normal; |cos_r| for ProductTwoSided, receivers that take light from both sides).
+    // The test writes w and the cells' integrals of b out on its own, runs a chi-square test of the
+    // samples over a 12 x 12 grid, and checks each sample's pdf per sr against b, d^2 / cos_l and
+    // pdfSolidAngle. Receivers facing the light, tilted 60 degrees, nearly edge-on (two corners
+    // below the horizon: the 0.01 floor), facing away (every corner floored), and behind the
+    // rectangle (a two-sided light seen from its back); the unit square and a rotated 0.3 x 1.7 m
+    // rectangle, where s and t have different lengths. Two-sided: the edge-on receiver (its corners
+    // on both sides) and the one facing away (|cos_r| at every corner, none floored).
     struct Case {
         const char* name;
         Vec3 origin, edge_u, edge_v, ref, normal;
+        bool two_sided = false;
     };
     const Vec3 o(-0.5, -0.5, 0), eu(1, 0, 0), ev(0, 1, 0);  // the unit square, normal +z
     const Vec3 ru = normalize(Vec3(1, 2, -0.5)) * 0.3;
@@ -378,7 +381,7 @@ TEST_CASE("rectangle Product: samples follow the bilinear density of the corner 
          {0.1, 0.2, 1.6},
          normalize(Vec3(1, 0, -0.1))},
         {"square, facing away: every corner floored", o, eu, ev, {0.2, 0.1, 1.7}, {0, 0, 1}},
-        {"square seen from behind (two-sided)",
+        {"square seen from behind (a two-sided light)",
          o,
          eu,
          ev,
@@ -386,6 +389,14 @@ TEST_CASE("rectangle Product: samples follow the bilinear density of the corner 
          normalize(Vec3(0.2, 0, 1))},
         {"rotated 0.3 x 1.7 m, tilted receiver", Vec3(2, 1, 3), ru, rv, rc + rn * 2.1 + ru * 0.4,
          normalize(-rn + rv * 0.5)},
+        {"two-sided, square nearly edge-on",
+         o,
+         eu,
+         ev,
+         {0.1, 0.2, 1.6},
+         normalize(Vec3(1, 0, -0.1)),
+         true},
+        {"two-sided, square facing away", o, eu, ev, {0.2, 0.1, 1.7}, {0, 0, 1}, true},
     };
     const int grid = 12, n = 240000;
     uint64_t seed = 500;
@@ -398,8 +409,9 @@ TEST_CASE("rectangle Product: samples follow the bilinear density of the corner 
         for (int i = 0; i < 4; ++i) {
             const Vec3 d = corners[i] - c.ref;
             const double r = length(d);
-            w[i] =
-                std::max(0.01, dot(c.normal, d) / r) * std::abs(dot(light_normal, d)) / (r * r * r);
+            const double cos_r = dot(c.normal, d) / r;
+            w[i] = std::max(0.01, c.two_sided ? std::abs(cos_r) : cos_r) *
+                   std::abs(dot(light_normal, d)) / (r * r * r);
         }
         const double sum_w = w[0] + w[1] + w[2] + w[3];
         const double area = length(c.edge_u) * length(c.edge_v);
@@ -409,13 +421,15 @@ TEST_CASE("rectangle Product: samples follow the bilinear density of the corner 
                     s * t * w[3]) /
                    sum_w;
         };
+        const LightSampling how =
+            c.two_sided ? LightSampling::ProductTwoSided : LightSampling::Product;
         const std::vector<double> expected = candela::test::bilinearCellProbabilities(w, grid);
         Rng rng(seed++);
         double worst_pdf = 0;
         const candela::test::ChiSquare chi =
             chiSquareOnGrid(expected, grid, n, [&](double* sp, double* tp) {
-                const ShapeSample ss = rect->sampleSolidAngle(
-                    c.ref, c.normal, rng.uniform(), rng.uniform(), LightSampling::Product);
+                const ShapeSample ss =
+                    rect->sampleSolidAngle(c.ref, c.normal, rng.uniform(), rng.uniform(), how);
                 const Vec3 q = ss.point - c.origin;
                 *sp = dot(q, c.edge_u) / dot(c.edge_u, c.edge_u);
                 *tp = dot(q, c.edge_v) / dot(c.edge_v, c.edge_v);
@@ -424,8 +438,7 @@ TEST_CASE("rectangle Product: samples follow the bilinear density of the corner 
                 const double pdf_sr = bilinear(*sp, *tp) / area * d2 /
                                       (std::abs(dot(light_normal, d)) / std::sqrt(d2));
                 worst_pdf = std::max(worst_pdf, std::abs(ss.pdf - pdf_sr) / pdf_sr);
-                const double again = rect->pdfSolidAngle(c.ref, c.normal, ss.point, ss.normal,
-                                                         LightSampling::Product);
+                const double again = rect->pdfSolidAngle(c.ref, c.normal, ss.point, ss.normal, how);
                 worst_pdf = std::max(worst_pdf, std::abs(again - pdf_sr) / pdf_sr);
             });
         INFO(c.name << ": chi2 " << chi.statistic << " dof " << chi.dof << " p " << chi.p_value

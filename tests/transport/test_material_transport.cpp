@@ -492,6 +492,91 @@ TEST_CASE("thin pane: an area light seen through a pane gives int L T(theta) cos
     }
 }
 
+TEST_CASE("rough glass and a panel on either side: int f L |cos| dw by Product and solid angle",
+          "[statistical]") {
+    // A rough glass boundary (n = 1.5 below the plane z = 0, GGX alpha 0.3) seen at a point p
+    // from above or from below, and a 1 x 1 m panel (L = 1 W/m2/sr/nm) 3 m away facing p, above
+    // the plane, below it, or straddling it: the panel reaches p by reflection, by transmission
+    // or by both. One bounce (max_depth 1), so L_o = int f(wo, wi) L |cos theta_i| dw over the
+    // panel, by the midpoint rule over its area (cos_l / d^2 dA), with the plane z = 0 on a cell
+    // edge. f is the material's own eval (the BSDF is pinned to Walter et al. 2007 in
+    // test_microfacet and test_dielectric); under test is the path estimate: R / h = 0.24 makes p
+    // sample the panel by Product, two-sided because glass receives from both sides of its
+    // normal, and a BSDF-sampled ray that hits the panel must take its MIS weight from the same
+    // density. Product's standard errors here as a share of solid angle's (the variance ratio is
+    // its square): 0.19-0.21 with the panel on the eye's side alone, 0.61 and 0.92 where it
+    // straddles the plane, 0.93 and 0.71 through the boundary, 1.0 for the glossy cases, 1.35 for
+    // the internal reflection near the critical angle, whose f the corners do not see.
+    const Vec3 p(0.02, 0.01, 0);
+    const double L = 1.0, d_panel = 3.0;
+    const SampledWavelengths wl = SampledWavelengths::fixed(550);
+    struct Case {
+        const char* name;
+        double alpha;
+        Vec3 eye;        // above the plane (outside) or below it
+        double panel_z;  // the panel's centre height
+    };
+    // The glossy cases look at a panel inside along its mirror image (total internal reflection)
+    // or along its refraction (sin 63.7 deg = 1.5 sin 36.7 deg), where BSDF samples hit the panel
+    // often and their MIS weights count: there a density in the MIS weight other than the one
+    // sampled shows.
+    const Case cases[] = {
+        {"from outside, panel outside", 0.3, {-0.6, 0.01, 1.0}, 1.0},
+        {"from outside, panel straddling", 0.3, {-0.6, 0.01, 1.0}, 0.3},
+        {"from outside, panel inside", 0.3, {-0.6, 0.01, 1.0}, -4.0},
+        {"from inside, panel inside", 0.3, {-0.6, 0.01, -1.0}, -1.0},
+        {"from inside, panel far inside", 0.3, {-0.6, 0.01, -1.0}, -4.0},
+        {"from inside, panel straddling", 0.3, {-0.6, 0.01, -1.0}, 0.3},
+        {"from inside, panel outside", 0.3, {-0.6, 0.01, -1.0}, 1.0},
+        {"glossy, from inside, its mirror image", 0.1, {-2.96, 0.01, -1.0}, -1.0},
+        {"glossy, from outside, through the boundary", 0.1, {-0.876, 0.01, 0.443}, -4.0},
+    };
+    for (const Case& c : cases) {
+        const std::unique_ptr<Material> rough_glass = glass(1.5, c.alpha);
+        const Vec3 eye = c.eye;
+        const Vec3 wo = normalize(eye - p);
+        const double z0 = c.panel_z - 0.5;  // the panel's lower edge, on a cell edge below
+        auto quadrature = [&](int cells) {
+            double sum = 0;
+            const double cell_m = 1.0 / cells;
+            for (int i = 0; i < cells; ++i)
+                for (int k = 0; k < cells; ++k) {
+                    const Vec3 q(d_panel, -0.5 + (i + 0.5) * cell_m, z0 + (k + 0.5) * cell_m);
+                    const Vec3 d = q - p;
+                    const double r2 = dot(d, d);
+                    const Vec3 wi = d / std::sqrt(r2);
+                    // The boundary's frame is the world's up to a turn about z, which an
+                    // isotropic BSDF does not feel.
+                    const double f = rough_glass->eval(ShadingPoint{p}, wo, wi, wl)[0];
+                    sum += f * L * std::abs(wi.z) * wi.x / r2 * cell_m * cell_m;  // cos_l = wi.x
+                }
+            return sum;
+        };
+        const double expected = quadrature(400);
+        INFO(c.name << ": expected " << expected);
+        REQUIRE(expected > 0);
+        CHECK(quadrature(200) == Approx(expected).epsilon(2e-4));
+
+        Scene scene{visible()};
+        const Material* m = scene.addMaterial(glass(1.5, c.alpha));
+        scene.addShape(makeRectangle({-0.1, -0.1, 0}, {0.2, 0, 0}, {0, 0.2, 0}), m);
+        scene.addShape(makeRectangle({d_panel, -0.5, z0}, {0, 0, 1}, {0, 1, 0}), nullptr,
+                       Emission{Spectrum::constant(L), false});
+        scene.commit();
+        Ray ray;
+        ray.origin = eye;
+        ray.direction = -wo;
+        PathSettings ps;
+        ps.max_depth = 1;
+        for (const LightSampling how : {LightSampling::Product, LightSampling::SolidAngle}) {
+            ps.before_diffuse = how;
+            const Estimate e = test::radianceAt550(scene, ray, 200000, 9, 0, ps);
+            INFO((how == LightSampling::Product ? "product" : "solid angle"));
+            checkEstimate(e, expected, 0.004);
+        }
+    }
+}
+
 // ------------------------------------------------------------------------------------------------
 // 4. Dispersion: a 60 degree N-BK7 prism separates the F, d and C lines by their deviations.
 // ------------------------------------------------------------------------------------------------

@@ -44,8 +44,9 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
     // (previous vertex, Embree hit point, Embree geometric normal). Spheres seen from outside use
     // cone sampling, so every sample is on the near side; the far side has density 0. Both light
     // samplings (the rectangle, R / h = 0.47 from ref, is sampled by area with Economical and
-    // Product; Product's density itself is checked in test_rectangle_solid_angle.cpp; here it
-    // takes ref's normal n in both calls).
+    // both Products; their densities themselves are checked in test_rectangle_solid_angle.cpp;
+    // here they take ref's normal n in both calls: one the rectangle is in front of, one it
+    // straddles, with its corners x = -2 behind).
     Scene scene(visible());
     const Emission e{Spectrum::constant(1.0), true};
     TriangleMesh tet;
@@ -58,59 +59,65 @@ TEST_CASE("MIS pairing: the pdf of a BSDF-sampled hit equals the light-sampling 
         scene.addShape(makeMesh(tet, "tetrahedron"), nullptr, e),
     };
     scene.commit();
-    const Vec3 ref(0.1, -0.5, 0.2), n(0, 1, 0);
+    const Vec3 ref(0.1, -0.5, 0.2);
     Rng rng(3, 3, 3);
-    for (unsigned id : ids)
-        for (const LightSampling how :
-             {LightSampling::SolidAngle, LightSampling::Economical, LightSampling::Product}) {
-            const Scene::ShapeEntry& entry = scene.shape(id);
-            REQUIRE(entry.light);
-            int checked = 0;
-            double rect_pdf_low = INFINITY, rect_pdf_high = 0;  // SolidAngle: the same 1 / Omega
-            for (int k = 0; k < 400; ++k) {
-                const LightSample s = entry.light->sample(ref, n, SampledWavelengths::fixed(550),
-                                                          rng.uniform(), rng.uniform(), how);
-                if (!(s.pdf > 0)) continue;
-                Ray ray;
-                ray.origin = ref;
-                ray.direction = s.wi;
-                SurfaceHit hit;
-                REQUIRE(scene.embree().intersect(ray, &hit));
-                if (hit.shape_id != id) continue;  // another emitter in the way
-                // The mesh can be hit first on a near face while the sample lies on a far face.
-                if (std::abs(hit.t - s.distance) > 1e-6 * s.distance) {
-                    CHECK(id == ids[3]);
-                    continue;
+    for (const Vec3& n : {Vec3(0, 1, 0), normalize(Vec3(1, 1, 0))})
+        for (unsigned id : ids)
+            for (const LightSampling how :
+                 {LightSampling::SolidAngle, LightSampling::Economical, LightSampling::Product,
+                  LightSampling::ProductTwoSided}) {
+                const Scene::ShapeEntry& entry = scene.shape(id);
+                REQUIRE(entry.light);
+                int checked = 0;
+                double rect_pdf_low = INFINITY,
+                       rect_pdf_high = 0;  // SolidAngle: the same 1 / Omega
+                for (int k = 0; k < 400; ++k) {
+                    const LightSample s = entry.light->sample(
+                        ref, n, SampledWavelengths::fixed(550), rng.uniform(), rng.uniform(), how);
+                    if (!(s.pdf > 0)) continue;
+                    Ray ray;
+                    ray.origin = ref;
+                    ray.direction = s.wi;
+                    SurfaceHit hit;
+                    REQUIRE(scene.embree().intersect(ray, &hit));
+                    if (hit.shape_id != id) continue;  // another emitter in the way
+                    // The mesh can be hit first on a near face while the sample lies on a far face.
+                    if (std::abs(hit.t - s.distance) > 1e-6 * s.distance) {
+                        CHECK(id == ids[3]);
+                        continue;
+                    }
+                    INFO("shape " << id << " sample " << k << " strategy "
+                                  << static_cast<int>(how));
+                    CHECK(entry.light->pdf(ref, n, hit.point, hit.normal, how) ==
+                          Approx(s.pdf).epsilon(1e-6));
+                    if (id == ids[1]) {
+                        // The unit square in the plane y = 1: by area, pdf = d^2 / (A |cos
+                        // theta_l|).
+                        const double pdf_by_area_per_sr =
+                            s.distance * s.distance / std::abs(s.wi.y);
+                        if (how == LightSampling::Economical)
+                            CHECK(s.pdf == Approx(pdf_by_area_per_sr));
+                        rect_pdf_low = std::min(rect_pdf_low, s.pdf);
+                        rect_pdf_high = std::max(rect_pdf_high, s.pdf);
+                    }
+                    ++checked;
                 }
-                INFO("shape " << id << " sample " << k << " strategy " << static_cast<int>(how));
-                CHECK(entry.light->pdf(ref, n, hit.point, hit.normal, how) ==
-                      Approx(s.pdf).epsilon(1e-6));
-                if (id == ids[1]) {
-                    // The unit square in the plane y = 1: by area, pdf = d^2 / (A |cos theta_l|).
-                    const double pdf_by_area_per_sr = s.distance * s.distance / std::abs(s.wi.y);
-                    if (how == LightSampling::Economical)
-                        CHECK(s.pdf == Approx(pdf_by_area_per_sr));
-                    rect_pdf_low = std::min(rect_pdf_low, s.pdf);
-                    rect_pdf_high = std::max(rect_pdf_high, s.pdf);
+                CHECK(checked > 100);
+                if (id == ids[1] && how == LightSampling::SolidAngle) {
+                    // 1 / Omega of the square x in [-2, -1], z in [-1, 0] at h = 1.5 from ref, by
+                    // the corner formula Omega = sum +-atan(a b / (h sqrt(a^2 + b^2 + h^2))) over
+                    // the corners (a, b) relative to ref's foot on the plane.
+                    const double h = 1.5;
+                    auto corner = [&](double a, double b) {
+                        return std::atan(a * b / (h * std::sqrt(a * a + b * b + h * h)));
+                    };
+                    const double x1 = -2.1, x2 = -1.1, z1 = -1.2, z2 = -0.2;
+                    const double omega_sr =
+                        corner(x2, z2) - corner(x1, z2) - corner(x2, z1) + corner(x1, z1);
+                    CHECK(rect_pdf_low == Approx(1.0 / omega_sr).epsilon(1e-9));
+                    CHECK(rect_pdf_high == Approx(1.0 / omega_sr).epsilon(1e-9));
                 }
-                ++checked;
             }
-            CHECK(checked > 100);
-            if (id == ids[1] && how == LightSampling::SolidAngle) {
-                // 1 / Omega of the square x in [-2, -1], z in [-1, 0] at h = 1.5 from ref, by the
-                // corner formula Omega = sum +-atan(a b / (h sqrt(a^2 + b^2 + h^2))) over the
-                // corners (a, b) relative to ref's foot on the plane.
-                const double h = 1.5;
-                auto corner = [&](double a, double b) {
-                    return std::atan(a * b / (h * std::sqrt(a * a + b * b + h * h)));
-                };
-                const double x1 = -2.1, x2 = -1.1, z1 = -1.2, z2 = -0.2;
-                const double omega_sr =
-                    corner(x2, z2) - corner(x1, z2) - corner(x2, z1) + corner(x1, z1);
-                CHECK(rect_pdf_low == Approx(1.0 / omega_sr).epsilon(1e-9));
-                CHECK(rect_pdf_high == Approx(1.0 / omega_sr).epsilon(1e-9));
-            }
-        }
     SECTION("sphere: the far side of an outside sphere has density 0, an inside sphere uses area") {
         auto sphere = makeSphere({0, 2, 0}, 0.5, false);
         CHECK(sphere->pdfSolidAngle(ref, kAnyNormal, {0, 2.5, 0}, {0, 1, 0},
