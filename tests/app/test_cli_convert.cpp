@@ -28,18 +28,14 @@
 #include "spectral/photometry.h"
 #include "support/environment_variable.h"
 #include "support/exr_test_writer.h"
+#include "support/scratch_dir.h"
 
 using namespace candela;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratchDir() {
-    const fs::path dir =
-        fs::temp_directory_path() / ("candela-test-convert-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir;
-}
+fs::path scratchDir() { return test::processScratchDir("candela-test-convert"); }
 fs::path scratch(const std::string& name) { return scratchDir() / name; }
 
 struct Run {

@@ -21,6 +21,7 @@
 #include "spectral/error.h"
 #include "support/exr_test_writer.h"
 #include "support/published_chromaticities.h"
+#include "support/scratch_dir.h"
 
 using namespace candela;
 using Catch::Contains;
@@ -32,8 +33,7 @@ namespace {
 // A 1 x 1 float RGB OpenEXR with the given chromaticities (none when empty); returns its path.
 std::string writeTagged(const std::string& name, const std::vector<float>& chromaticities,
                         std::array<float, 3> rgb = {0.5f, 0.5f, 0.5f}) {
-    const fs::path dir = fs::temp_directory_path() / "candela-test-image-primaries";
-    fs::create_directories(dir);
+    const fs::path& dir = test::processScratchDir("candela-test-image-primaries");
     ExrTestPart part;
     part.channels = {{"R", {rgb[0]}}, {"G", {rgb[1]}}, {"B", {rgb[2]}}};
     if (!chromaticities.empty()) part.float_attributes["chromaticities"] = chromaticities;

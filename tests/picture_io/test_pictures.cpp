@@ -25,18 +25,14 @@
 #include "picture_io/spectral_exr.h"
 #include "spectral/error.h"
 #include "support/environment_variable.h"
+#include "support/scratch_dir.h"
 
 using namespace candela;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratchDir() {
-    const fs::path dir =
-        fs::temp_directory_path() / ("candela-test-io-pictures-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir;
-}
+fs::path scratchDir() { return test::processScratchDir("candela-test-io-pictures"); }
 
 Rgb8Image pattern(int width, int height) {
     Rgb8Image img{width, height,

@@ -6,6 +6,7 @@
 
 #include "picture_io/spectral_exr.h"
 #include "spectral/error.h"
+#include "support/scratch_dir.h"
 
 using namespace candela;
 namespace fs = std::filesystem;
@@ -13,10 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("candela-test-io-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir / name;
+    return test::processScratchDir("candela-test-io") / name;
 }
 
 SpectralImage smallImage(SpectralKind kind = SpectralKind::Emissive) {

@@ -11,9 +11,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "support/exr_test_writer.h"
 #include "picture_io/spectral_exr.h"
 #include "spectral/error.h"
+#include "support/exr_test_writer.h"
+#include "support/scratch_dir.h"
 
 using namespace candela;
 namespace fs = std::filesystem;
@@ -21,10 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("candela-test-io-foreign-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir / name;
+    return test::processScratchDir("candela-test-io-foreign") / name;
 }
 
 // "%.3f" with ',' as pbrt-v4 prints its bucket centres; "%f" (std::to_string) as spectral-exr.

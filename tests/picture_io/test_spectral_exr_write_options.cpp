@@ -12,6 +12,7 @@
 
 #include "picture_io/spectral_exr.h"
 #include "spectral/error.h"
+#include "support/scratch_dir.h"
 
 using namespace candela;
 namespace fs = std::filesystem;
@@ -19,10 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("candela-test-io-options-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir / name;
+    return test::processScratchDir("candela-test-io-options") / name;
 }
 
 // 37 x 23 pixels (not a multiple of the 16-row Zip chunk, 32-row Piz chunk nor the 16-pixel

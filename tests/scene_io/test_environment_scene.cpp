@@ -10,6 +10,7 @@
 #include "spectral/constants.h"
 #include "spectral/error.h"
 #include "support/exr_test_writer.h"
+#include "support/scratch_dir.h"
 #include "transport/sensor.h"
 
 using namespace candela;
@@ -18,14 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path& tmpDir() {
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / "candela-test-environment";
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
-}
+const fs::path& tmpDir() { return test::processScratchDir("candela-test-environment"); }
 
 // A float RGB EXR of w x h pixels, rgb(x, y) per pixel; returns its file name in tmpDir().
 template <class F>

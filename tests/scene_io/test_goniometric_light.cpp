@@ -21,6 +21,7 @@
 #include "spectral/error.h"
 #include "spectral/photometry.h"
 #include "support/exr_test_writer.h"
+#include "support/scratch_dir.h"
 #include "transport/sensor.h"
 
 using namespace candela;
@@ -30,11 +31,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string testDir() {
-    const fs::path dir = fs::temp_directory_path() / "candela_test_goniometric";
-    fs::create_directories(dir);
-    return dir.string();
-}
+std::string testDir() { return test::processScratchDir("candela-test-goniometric").string(); }
 
 // A single-channel ("Y") float EXR, rows from the top.
 void writeY(const std::string& name, int w, int h, const std::vector<float>& y) {

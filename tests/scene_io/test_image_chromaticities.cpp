@@ -26,6 +26,7 @@
 #include "spectral/rgb_illuminant_table.h"
 #include "support/exr_test_writer.h"
 #include "support/published_chromaticities.h"
+#include "support/scratch_dir.h"
 
 using namespace candela;
 using Catch::Contains;
@@ -34,14 +35,7 @@ using namespace candela::test;
 
 namespace {
 
-const fs::path& tmpDir() {
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / "candela-test-chromaticities";
-        fs::create_directories(d);
-        return d;
-    }();
-    return dir;
-}
+const fs::path& tmpDir() { return test::processScratchDir("candela-test-chromaticities"); }
 
 // A w x h float OpenEXR of one colour with the given chromaticities (none when empty); returns
 // its file name in tmpDir().

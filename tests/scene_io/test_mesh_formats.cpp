@@ -11,6 +11,7 @@
 
 #include "../geometry/test_util.h"
 #include "scene_io/mesh_file.h"
+#include "support/scratch_dir.h"
 
 using namespace candela;
 using candela::test::requireInputError;
@@ -164,8 +165,7 @@ TEST_CASE("malformed or missing mesh files: InputError naming the file", "[io]")
 }
 
 TEST_CASE("PLY headers Assimp would loop on or misread: InputError, never a hang", "[io]") {
-    const fs::path dir = fs::temp_directory_path() / "candela-test-ply-headers";
-    fs::create_directories(dir);
+    const fs::path& dir = test::processScratchDir("candela-test-ply-headers");
     auto write = [&](const char* name, const char* text) {
         std::ofstream((dir / name).string(), std::ios::binary) << text;
         return (dir / name).string();
@@ -182,13 +182,10 @@ TEST_CASE("PLY headers Assimp would loop on or misread: InputError, never a hang
                                    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
                                    "property float y\nend_header\n0 0\n");
     requireInputError([&] { readMeshFile(no_z); }, "malformed PLY: the vertices have no 'z'");
-    fs::remove_all(dir);
 }
 
 TEST_CASE("a .gltf whose .bin is missing: InputError naming the file", "[io]") {
-    const fs::path dir = fs::temp_directory_path() / "candela-test-gltf-without-bin";
-    fs::create_directories(dir);
+    const fs::path& dir = test::processScratchDir("candela-test-gltf-without-bin");
     fs::copy_file(data("quad.gltf"), dir / "quad.gltf", fs::copy_options::overwrite_existing);
     requireInputError([&] { readMeshFile((dir / "quad.gltf").string()); }, "quad.gltf: ");
-    fs::remove_all(dir);
 }

@@ -25,6 +25,7 @@
 #include "spectral/constants.h"
 #include "spectral/error.h"
 #include "spectral/rgb_to_spectrum.h"
+#include "support/scratch_dir.h"
 #include "transport/renderer.h"
 
 using namespace candela;
@@ -47,8 +48,7 @@ std::string writeTexture(const std::string& name, int w, int h, Codes codes) {
         for (int x = 0; x < w; ++x)
             for (int k = 0; k < 3; ++k)
                 img.rgb.push_back(static_cast<std::uint8_t>(codes(x, y, k)));
-    const fs::path dir = fs::temp_directory_path() / "candela-test-mip";
-    fs::create_directories(dir);
+    const fs::path& dir = test::processScratchDir("candela-test-mip");
     const std::string path = (dir / name).string();
     writePng(path, img, false);
     return path;

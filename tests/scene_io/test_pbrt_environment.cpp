@@ -19,6 +19,7 @@
 #include "scene_io/scene_loader.h"
 #include "spectral/error.h"
 #include "support/exr_test_writer.h"
+#include "support/scratch_dir.h"
 #include "transport/renderer.h"
 
 using namespace candela;
@@ -29,8 +30,7 @@ namespace {
 
 const fs::path& dir() {
     static const fs::path d = [] {
-        fs::path p = fs::temp_directory_path() / "candela-test-pbrt-environment";
-        fs::create_directories(p);
+        const fs::path p = test::processScratchDir("candela-test-pbrt-environment");
         auto write = [&](const std::string& name, int w, int h) {
             ExrTestPart part;
             part.width = w, part.height = h;

@@ -13,6 +13,7 @@
 #include "spectral/constants.h"
 #include "spectral/error.h"
 #include "support/exr_test_writer.h"
+#include "support/scratch_dir.h"
 #include "transport/light.h"
 
 using namespace candela;
@@ -21,11 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path testDir() {
-    const fs::path dir = fs::temp_directory_path() / "candela_test_pbrt_goniometric_import";
-    fs::create_directories(dir);
-    return dir;
-}
+fs::path testDir() { return test::processScratchDir("candela-test-pbrt-goniometric-import"); }
 
 void writeY(const std::string& name, int w, int h, const std::vector<float>& y) {
     ExrTestPart part;

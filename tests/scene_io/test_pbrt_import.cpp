@@ -15,6 +15,7 @@
 #include "scene_io/scene_loader.h"
 #include "spectral/error.h"
 #include "spectral/named_spectra.h"
+#include "support/scratch_dir.h"
 #include "transport/renderer.h"
 
 using namespace candela;
@@ -242,15 +243,13 @@ TEST_CASE("pbrt import: loader errors on the converted scene name the pbrt file 
     CHECK(e.rfind("test.pbrt:3: shapes[0]", 0) == 0);
     CHECK(e.find("radius") != std::string::npos);
     // A value from an included file names that file.
-    const fs::path tmp = fs::temp_directory_path() / "candela_pbrt_include_test";
-    fs::create_directories(tmp);
+    const fs::path& tmp = test::processScratchDir("candela-pbrt-include-test");
     {
         std::ofstream(tmp / "main.pbrt") << "WorldBegin\nInclude \"part.pbrt\"\n";
         std::ofstream(tmp / "part.pbrt") << "# part\nShape \"disk\" \"float radius\" 0\n";
     }
     const std::string e2 = errorOf([&] { loadScene((tmp / "main.pbrt").string()); });
     CHECK(e2.find("part.pbrt:2: ") != std::string::npos);
-    fs::remove_all(tmp);
 }
 
 TEST_CASE("pbrt import: malformed input is an InputError naming the file and line", "[pbrt]") {
@@ -394,8 +393,7 @@ TEST_CASE("pbrt import: an emitting plymesh with power gives each triangle its o
     // pbrt-v4 makes one DiffuseAreaLight per triangle, each with L = power / (pi A) once the
     // spectrum is normalised (int ybar L = 1 per unit), read as cd/m2. Two triangles of areas
     // 2 m2 and 0.5 m2 with power 10: 10 / (2 pi) = 1.591549 and 10 / (0.5 pi) = 6.366198 cd/m2.
-    const fs::path tmp = fs::temp_directory_path() / "candela_pbrt_plymesh_power_test";
-    fs::create_directories(tmp);
+    const fs::path& tmp = test::processScratchDir("candela-pbrt-plymesh-power-test");
     std::ofstream(tmp / "emitter.ply") << "ply\nformat ascii 1.0\nelement vertex 6\n"
                                           "property float x\nproperty float y\nproperty float z\n"
                                           "element face 2\nproperty list uchar int vertex_indices\n"

@@ -17,6 +17,7 @@
 #include "scene_io/pbrt_scene.h"
 #include "scene_io/scene_loader.h"
 #include "support/exr_test_writer.h"
+#include "support/scratch_dir.h"
 #include "transport/light.h"
 #include "transport/renderer.h"
 
@@ -201,8 +202,7 @@ namespace {
 
 // A 3 x 3 single-channel ("Y") EXR, rows from the top: 1 2 1 / 1 3 1 / 1 4 1 (sum 15).
 std::string writeNineExr() {
-    const fs::path dir = fs::temp_directory_path() / "candela_test_pbrt_goniometric";
-    fs::create_directories(dir);
+    const fs::path& dir = test::processScratchDir("candela-test-pbrt-goniometric");
     ExrTestPart part;
     part.width = part.height = 3;
     part.channels = {{"Y", {1, 2, 1, 1, 3, 1, 1, 4, 1}, false}};
