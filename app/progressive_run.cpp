@@ -61,6 +61,9 @@ std::map<std::string, std::string> runIdentity(const LoadedScene& s, const RunOv
             : std::string(lightSamplingName(s.light_sampling)) +
                   ", product (two-sided on transmitting surfaces) before bounce " +
                   std::to_string(pathSettings(s).behind_diffuse_bounces) + ", area from it";
+    // How lights' amounts are integrated (spectral/integrate.h): a checkpoint written while they
+    // used the CIE 5 nm summation holds lights of other sizes.
+    id["light_amounts"] = "integrals on the 1 nm grid";
     id["max_depth"] = std::to_string(s.max_depth);
     id["wavelengths_per_sample"] = std::to_string(s.spectral.wavelengths_per_sample);
     id["wavelength_range_nm"] = number(s.spectral.min_nm) + "-" + number(s.spectral.max_nm);

@@ -10,6 +10,7 @@
 #include "spectral/named_spectra.h"
 #include "spectral/photometry.h"
 #include "spectral/rgb_to_spectrum.h"
+#include "transport/spectral_estimator.h"
 
 namespace candela {
 
@@ -145,9 +146,9 @@ double equalAmountIntegral(const Spectrum& s, EqualAmount equal, double min_nm, 
         case EqualAmount::LuminousFlux:
             return photometricIntegral(s, min_nm, max_nm);
         case EqualAmount::Melanopic:
-            return alphaOpicIntegral(s, AlphaOpic::Melanopic, min_nm, max_nm);
+            return weightingIntegral(Weighting::Melanopic, s, min_nm, max_nm);
         case EqualAmount::PhotosyntheticPhotons:
-            return photosyntheticPhotonFlux_umol(s, min_nm, max_nm);
+            return weightingIntegral(Weighting::Ppf, s, min_nm, max_nm);
     }
     return 0.0;
 }

@@ -5,8 +5,9 @@
 //  - radiometric unit: scaled so its integral over [min_nm, max_nm] is v;
 //  - photometric unit: scaled so K_m int V s dl over 360-830 nm is v (over the part of it inside
 //    [min_nm, max_nm] when the scene simulates less, so the light as simulated has that value).
-// Both integrals use the CIE summation of integrate.h (photometricIntegral, radiometricIntegral),
-// and so must everything that reports them (sensors), for 1000 lm to read back as 1000 lm.
+// Both integrals are of the spectrum as the renderer holds it, on its 1 nm grid from min_nm
+// (photometricIntegral, radiometricIntegral of photometry.h), and so must everything that
+// reports them (sensors), for 1000 lm to read back as 1000 lm, whatever the spectrum's shape.
 // The result is always per nm: W/nm, W/sr/nm, W/m2/nm or W/m2/sr/nm.
 #pragma once
 

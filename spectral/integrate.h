@@ -33,4 +33,16 @@ double colorimetricStep_nm(const Spectrum& s);
 double integrateVisible(const Spectrum& s);
 double integrateVisibleProduct(const Spectrum& weight, const Spectrum& s);
 
+// Integrals of spectra as the renderer sees them. It holds every spectrum (lights, weightings) as
+// the linear interpolant of its values on the 1 nm grid grid_min_nm, grid_min_nm + 1, ...
+// (DenseSpectrum), so these integrate those interpolants exactly over [lo_nm, hi_nm]: s alone
+// (the trapezoid rule on the grid), or w s, quadratic on every cell. They are what the
+// renderer's Monte Carlo estimates converge to, and what a light's amount must be scaled by for
+// a light of 1000 lm to emit 1000 lm as simulated: the summation above samples a step in a
+// spectrum (a band-pass table starting at a non-zero value) at 5 nm and was off by 4% for a
+// 100 nm band. A step is a 1 nm ramp on the grid.
+double integrateOnGrid(const Spectrum& s, double grid_min_nm, double lo_nm, double hi_nm);
+double integrateProductOnGrid(const std::function<double(double)>& w, const Spectrum& s,
+                              double grid_min_nm, double lo_nm, double hi_nm);
+
 }  // namespace candela

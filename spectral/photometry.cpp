@@ -13,21 +13,20 @@ double photometricIntegral(const Spectrum& s) {
 }
 
 double photometricIntegral(const Spectrum& s, double min_nm, double max_nm) {
-    const double lo = std::max(min_nm, kVisibleMin_nm), hi = std::min(max_nm, kVisibleMax_nm);
-    if (!(hi > lo)) return 0.0;
-    if (lo == kVisibleMin_nm && hi == kVisibleMax_nm) return photometricIntegral(s);
+    // V is zero outside 360-830 nm on the grid too (but for the 1 nm ramps at its ends, as
+    // the renderer's table has them).
     const Spectrum& v = cie1931().y;
-    const double step = std::min(colorimetricStep_nm(v), colorimetricStep_nm(s));
-    return kLuminousEfficacyMax_lm_W * integrateProduct(v, s, lo, hi, step);
+    return kLuminousEfficacyMax_lm_W *
+           integrateProductOnGrid([&v](double l) { return v(l); }, s, min_nm, min_nm, max_nm);
 }
 
 double radiometricIntegral(const Spectrum& s, double min_nm, double max_nm) {
-    return integrate(s, min_nm, max_nm, colorimetricStep_nm(s));
+    return integrateOnGrid(s, min_nm, min_nm, max_nm);
 }
 
 double luminousEfficacy_lm_W(const Spectrum& s, double min_nm, double max_nm) {
     // The same summation interval as the photometric integral, so lm/W is a ratio of like sums.
-    const double radiant = radiometricIntegral(s, min_nm, max_nm);
+    const double radiant = integrate(s, min_nm, max_nm, colorimetricStep_nm(s));
     return radiant > 0 ? photometricIntegral(s) / radiant : 0.0;
 }
 

@@ -36,12 +36,13 @@ struct DeltaIntegrals {
 DeltaIntegrals integrateDelta(const Light& light, const Spectrum& s, const Scene& scene,
                               const SpectralBinning& bins) {
     const double lo = scene.spectral().min_nm, hi = scene.spectral().max_nm;
-    // The same summation as the lights' amounts (spectral/amount.h), so a source of 1000 cd reads
-    // back as exactly 1000 cd x cos / d^2 lx; over the part of 360-830 nm the scene simulates.
+    // The integrals of the lights' amounts (spectral/amount.h), the spectrum as the renderer holds
+    // it (on its 1 nm grid), so a source of 1000 cd reads back as exactly 1000 cd x cos / d^2 lx,
+    // and its bins add up to its total as every other light's do.
     DeltaIntegrals d{&light, radiometricIntegral(s, lo, hi), photometricIntegral(s, lo, hi), {}};
     for (int b = 0; b < bins.count(); ++b)
         d.bin_mean.push_back(
-            integrate(s, bins.lower_nm(b), bins.lower_nm(b) + bins.width_nm(), 0.25) /
+            integrateOnGrid(s, lo, bins.lower_nm(b), bins.lower_nm(b) + bins.width_nm()) /
             bins.width_nm());
     for (int q = 0; q < kWeightingCount; ++q)
         d.weighted[q] = weightingIntegral(static_cast<Weighting>(q), s, lo, hi);

@@ -43,8 +43,9 @@ class SpectralBinning {
 enum class Weighting { Scotopic = 0, SCone, MCone, LCone, Rhodopic, Melanopic, Photons, Ppf };
 inline constexpr int kWeightingCount = 8;
 
-// The exact integral of a weighting over [min_nm, max_nm] (for delta lights' direct light), with
-// the same functions as spectral/human_response.h.
+// The integral of a weighting over [min_nm, max_nm] as the estimator weighs samples (for delta
+// lights' direct light): the weighting functions of spectral/human_response.h and s on the
+// renderer's 1 nm grid from min_nm (spectral/integrate.h, integrateProductOnGrid).
 double weightingIntegral(Weighting q, const Spectrum& spectral_quantity_per_nm, double min_nm,
                          double max_nm);
 

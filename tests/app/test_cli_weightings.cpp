@@ -64,6 +64,21 @@ double melanopic(const std::function<double(double)>& s) {
 double melanopicDer(const std::function<double(double)>& s) {
     return (melanopic(s) / lumens(s)) / (melanopic(tables().d65) / lumens(tables().d65));
 }
+// Lumens and melanopic W per unit of s as the renderer integrates a point light's direct light
+// (spectral/integrate.h): s and the weighting linear between their values on the scene's 1 nm
+// grid (360-830 nm), the product integrated exactly on every cell.
+double lumensSimulated(const std::function<double(double)>& s) {
+    return kKm_lm_W * gridProduct(tables().ybar, s, 360, 830);
+}
+double melanopicSimulated(const std::function<double(double)>& s) {
+    return gridProduct(tables().mel, s, 360, 830);
+}
+// melanopic EDI / lux of a light of spectrum s as simulated: its melanopic W per lm over
+// K_mel,v(D65), which S 026 defines by the 1 nm sums.
+double ediPerLuxSimulated(const std::function<double(double)>& s) {
+    return (melanopicSimulated(s) / lumensSimulated(s)) /
+           (melanopic(tables().d65) / lumens(tables().d65));
+}
 
 // ------------------------------------------------------------------ scenes and runs
 
@@ -123,16 +138,16 @@ TEST_CASE("compare --equal melanopic: equal melanopic EDI, lux as the inverse me
     }
 
     // Equal melanopic W: lux = melanopic W / K_mel,v(s), so lux(D65) / lux(A) = K_mel,v(A) /
-    // K_mel,v(D65) = DER_mel(A) (CIE S 026 3.9; DER(D65) = 1). One more factor: the sensor's lux
-    // are the CIE 15 summation at the spectrum's own interval (integrate.h: 5 nm for the 5 nm D65
-    // table, 1 nm for the 1 nm A table), the DER's lumens the 1 nm sum S 026 defines K_mel,v(D65)
-    // with; D65's 5 nm lux are 1 + 3.9e-5 times its 1 nm lux.
+    // K_mel,v(D65) = DER_mel(A) (CIE S 026 3.9; DER(D65) = 1), each K_mel,v here of the spectrum
+    // as simulated (the sensor's integrals of a point light), which differ from S 026's 1 nm
+    // sums by a few 1e-5.
     const Tables& t = tables();
     const double der_a = melanopicDer(t.a);
     // Published: Lighting Toolbox (frudawski.de): A at 100 lx has a melanopic EDI of 49.581 lx.
     CHECK_THAT(der_a, WithinAbs(0.49581, 1e-4));
-    const double d65_5nm_over_1nm = lumens(t.d65, 5.0) / lumens(t.d65, 1.0);
-    const double expected = der_a * d65_5nm_over_1nm;
+    const double expected = (melanopicSimulated(t.a) / lumensSimulated(t.a)) /
+                            (melanopicSimulated(t.d65) / lumensSimulated(t.d65));
+    CHECK_THAT(expected, WithinRel(der_a, 1e-4));
     const std::vector<double> lux_a = numbers(j["runs"][0]["sensors"][0]["illuminance_lx"]),
                               lux_d65 = numbers(j["runs"][1]["sensors"][0]["illuminance_lx"]);
     for (size_t p = 0; p < lux_a.size(); ++p)
@@ -202,7 +217,7 @@ TEST_CASE("a point light gives melanopic EDI and PPFD that follow I cos / d^2 li
           "[io][analytic]") {
     // E_v = I cos(theta) / d^2 with I = 100 cd, cos(theta) = h / d, h = 2 m: E_v = 200 / d^3 lx.
     // One spectrum (A) everywhere, so every weighted quantity is E_v times a constant of the
-    // spectrum: melanopic EDI / lux = DER_mel(A) (both 1 nm sums for the 1 nm A table).
+    // spectrum: melanopic EDI / lux = DER_mel(A) of A as simulated (ediPerLuxSimulated).
     TempDir dir;
     writeScene(dir, pointLightScene("A", kGrid));
     const json s = runJson(dir, "measure scene.json")["sensors"][0];
@@ -212,7 +227,8 @@ TEST_CASE("a point light gives melanopic EDI and PPFD that follow I cos / d^2 li
                               scot = numbers(s["scotopic_illuminance_lx"]);
     const json& points = s["points"];
     REQUIRE(lux.size() == 12);
-    const double der_a = melanopicDer(tables().a);
+    const double der_a = ediPerLuxSimulated(tables().a);
+    CHECK_THAT(der_a, WithinRel(melanopicDer(tables().a), 1e-4));
     for (size_t p = 0; p < lux.size(); ++p) {
         const double dx = points[p][0].get<double>() - 0.3, dy = points[p][1].get<double>() - 2,
                      dz = points[p][2].get<double>() + 0.2;

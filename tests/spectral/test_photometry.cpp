@@ -57,12 +57,24 @@ TEST_CASE("photometric amounts against closed forms, not against the scaling cod
     const Spectrum s = scaleToAmount(Spectrum::constant(3.0), RadiometricQuantity::Intensity,
                                      {683.002 * 106.8566, "cd"}, 360, 830);
     CHECK(s(555) == Approx(1.0).epsilon(5e-6));
-    // A triangle 550-560 nm peaking at 1 W/m2/nm, tabulated at 5 nm: by the CIE 5 nm summation
-    // (CIE 15:2004 section 7.1) its illuminance is K_m x V(555) x 1 x 5 nm = 3415.01 lx per unit
-    // peak (the two end samples are 0). Asking for 1000 lx sets the peak to 1000 / 3415.01.
+    // A triangle 550-560 nm peaking at 1 W/m2/nm: the renderer holds it and V, which is linear
+    // between the CIE 5 nm table's V(550) = 0.9949501, V(555) = 1, V(560) = 0.995, as what they
+    // are, straight lines, so its illuminance is K_m times the integral of the product of two
+    // linear functions on each half: 5 nm (V(550) / 6 + V(555) / 3) + 5 nm (V(560) / 6 + V(555)
+    // / 3) = 4.9916251 nm, 3409.29 lx per unit peak. (The CIE 5 nm summation sees only its
+    // middle sample: K_m V(555) 5 nm = 3415.01 lx, 0.17% more.) Asking for 1000 lx sets the
+    // peak to 1000 / 3409.29.
     const Spectrum tri = Spectrum::piecewiseLinear({550, 555, 560}, {0, 1, 0});
     const Spectrum e = scaleToAmount(tri, RadiometricQuantity::Irradiance, {1000, "lx"}, 360, 830);
-    CHECK(e(555) == Approx(1000 / (683.002 * 5.0)).epsilon(1e-9));
+    const double v550 = 0.9949501, v555 = 1.0, v560 = 0.995;
+    const double integral_nm = 5 * (v550 / 6 + v555 / 3) + 5 * (v560 / 6 + v555 / 3);
+    CHECK(e(555) == Approx(1000 / (683.002 * integral_nm)).epsilon(1e-9));
+    // A band-pass step: 1 W/sr/nm from 500 to 600 nm, zero outside. The renderer's 1 nm grid
+    // turns each step into a 1 nm ramp (499-500, 600-601 nm), 101 nm of band in all: 10 W/sr
+    // is 10 / 101 W/sr/nm inside. (The 5 nm summation took 105 nm, 4% too little light.)
+    const Spectrum box = Spectrum::piecewiseLinear({500, 600}, {1, 1});
+    const Spectrum b = scaleToAmount(box, RadiometricQuantity::Intensity, {10, "W/sr"}, 360, 830);
+    CHECK(b(550) == Approx(10.0 / 101).epsilon(1e-12));
     // Radiometric amounts with a non-flat shape: a tent 400-550-700 nm of height 2 integrates to
     // 300 nm (exactly, by the trapezoid rule on knots that lie on the 5 nm grid).
     const Spectrum tent = Spectrum::piecewiseLinear({400, 550, 700}, {0, 2, 0});

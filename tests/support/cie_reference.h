@@ -61,4 +61,18 @@ inline double trapezoid(const std::function<double(double)>& f, double lo, doubl
     return sum * h;
 }
 
+// The integral over [lo, hi] (nm, whole nanometres) of f g as the renderer holds spectra: each
+// the straight line between its values at lo, lo + 1, ..., so on every 1 nm cell the product
+// of two linear functions, integrated exactly: (2 f0 g0 + f0 g1 + f1 g0 + 2 f1 g1) / 6.
+inline double gridProduct(const std::function<double(double)>& f,
+                          const std::function<double(double)>& g, double lo, double hi) {
+    const int n = static_cast<int>(std::lround(hi - lo));
+    double sum = 0;
+    for (int k = 0; k < n; ++k) {
+        const double f0 = f(lo + k), f1 = f(lo + k + 1), g0 = g(lo + k), g1 = g(lo + k + 1);
+        sum += (2 * f0 * g0 + f0 * g1 + f1 * g0 + 2 * f1 * g1) / 6;
+    }
+    return sum;
+}
+
 }  // namespace candela::test
