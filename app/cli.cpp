@@ -1,6 +1,7 @@
 #include "app/cli.h"
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -41,6 +42,19 @@ std::function<std::string(const std::string&)> greaterThan(double bound) {
 }
 std::function<std::string(const std::string&)> atLeast(double bound) {
     return numberCheck(bound, false);
+}
+std::function<std::string(const std::string&)> integerIn(long long lo, long long hi) {
+    return [lo, hi](const std::string& text) -> std::string {
+        char* end = nullptr;
+        errno = 0;
+        const long long v = std::strtoll(text.c_str(), &end, 10);
+        if (text.empty() || end != text.c_str() + text.size())
+            return "'" + text + "' is not an integer";
+        if (errno == ERANGE || v < lo || v > hi)
+            return "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                   text;
+        return "";
+    };
 }
 
 int runCandela(int argc, char** argv) {

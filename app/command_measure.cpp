@@ -48,11 +48,11 @@ int runMeasure(const MeasureCommand& cmd) {
 void addRunOptions(CLI::App* sub, RunOverrides& run) {
     sub->add_option("--spp", run.spp,
                     "Samples per pixel and per sensor point (overrides render.spp)")
-        ->check(atLeast(1), "SPP >= 1");
+        ->check(integerIn(1, kMaxSamplesPerPoint), "SPP in [1, 16777216]");
     sub->add_option("--seed", run.seed, "Random seed, 0 to 2147483647 (overrides render.seed)")
         ->check(CLI::Range(0LL, 2147483647LL));
     sub->add_option("--threads", run.threads, "Worker threads (0: all cores)")
-        ->check(atLeast(0), "THREADS >= 0");
+        ->check(integerIn(0, kMaxThreads), "THREADS in [0, 1024]");
 }
 
 CommandRunner registerMeasureCommand(CLI::App& app) {

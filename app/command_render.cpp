@@ -10,14 +10,17 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "app/commands.h"
 #include "app/memory_estimate.h"
 #include "app/mpi_world.h"
-#include "app/progressive_run.h"
-#include "app/signals.h"
 #include "app/progress.h"
+#include "app/progressive_run.h"
 #include "app/scene_run.h"
+#include "app/signals.h"
 #include "picture_io/atomic_file.h"
 #include "picture_io/display_picture.h"
 #include "picture_io/falsecolor.h"
@@ -47,6 +50,49 @@ void writeText(const std::string& path, const std::string& text) {
         if (!f) throw IoError(path + ": cannot write");
     }
     out.commit();
+}
+
+// A file `render` will write and where it was named ("scene.json:12: outputs.png", "-o").
+struct OutputTarget {
+    std::string path, where;
+};
+
+// The files this render writes: the camera's only with a camera, the sensor JSON only with
+// sensors, a lux map per grid sensor that names one.
+std::vector<OutputTarget> outputTargets(const LoadedScene& s, bool exr_from_option) {
+    std::vector<OutputTarget> t;
+    const OutputSpec& o = s.outputs;
+    if (s.camera) {
+        if (!o.exr.empty()) t.push_back({o.exr, exr_from_option ? "-o" : o.exr_at});
+        if (!o.png.empty()) t.push_back({o.png, o.png_at});
+        if (!o.falsecolor.empty()) t.push_back({o.falsecolor, o.falsecolor_at});
+    }
+    if (!s.sensors.empty() && !o.sensors.empty()) t.push_back({o.sensors, o.sensors_at});
+    for (size_t i = 0; i < s.sensors.size(); ++i)
+        if (!s.sensors[i].luxmap.empty())
+            t.push_back({s.sensors[i].luxmap, i < o.luxmap_at.size() ? o.luxmap_at[i] : ""});
+    return t;
+}
+
+// Bad outputs are bad input (exit 2), refused before a long render rather than after it: a
+// folder that does not exist, a path that is a folder, two keys naming one file (the second
+// would overwrite the first: an EXR replaced by a lux map's PNG).
+void checkOutputTargets(const std::vector<OutputTarget>& targets) {
+    namespace fs = std::filesystem;
+    std::vector<std::pair<fs::path, const OutputTarget*>> seen;
+    for (const OutputTarget& t : targets) {
+        const fs::path file = fs::absolute(t.path);
+        if (!fs::is_directory(file.parent_path()))
+            throw InputError(t.where + ": output folder " + file.parent_path().string() +
+                             " does not exist (" + t.path + ")");
+        if (fs::is_directory(file)) throw InputError(t.where + ": " + t.path + " is a folder");
+        const fs::path same = fs::weakly_canonical(file);
+        for (const auto& [other, first] : seen)
+            if (other == same)
+                throw InputError(t.where + ": names the same file as " + first->where + " (" +
+                                 t.path + ")");
+        seen.emplace_back(same, &t);
+    }
 }
 
 // Refuses (InputError, exit 2) before any work when the camera's film and image would not fit in
@@ -86,15 +132,7 @@ int runRender(const RenderCommand& cmd) {
     const int spp = effectiveSpp(scene, cmd.run);
 
     // Fail before a long render, not after it, if an output cannot be written.
-    std::vector<std::string> targets = {scene.outputs.exr, scene.outputs.png,
-                                        scene.outputs.falsecolor, scene.outputs.sensors};
-    for (const SensorSpec& s : scene.sensors) targets.push_back(s.luxmap);
-    for (const std::string& t : targets) {
-        if (t.empty()) continue;
-        const std::filesystem::path dir = std::filesystem::absolute(t).parent_path();
-        if (!std::filesystem::is_directory(dir))
-            throw IoError(t + ": output folder " + dir.string() + " does not exist");
-    }
+    checkOutputTargets(outputTargets(scene, !cmd.exr.empty()));
     SpectralExrWriteOptions exr_options;
     exr_options.threads = cmd.run.threads;
     checkRenderMemory(scene, cmd.scene, spp, exr_options);

@@ -50,7 +50,7 @@ CommandRunner registerValidateCommand(CLI::App& app) {
     sub->add_option("--report", cmd->report, "Write DIR/report.json and DIR/report.html");
     sub->add_flag("--quick", cmd->quick, "Only the quick cases (under a minute on two cores)");
     sub->add_option("--threads", cmd->threads, "Worker threads (default: all cores)")
-        ->check(atLeast(1));
+        ->check(integerIn(1, kMaxThreads));
     return [cmd]() {
         const std::filesystem::path dir(cmd->report);
         bool created = false;

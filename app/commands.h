@@ -27,6 +27,12 @@ CommandRunner registerImportCommand(CLI::App& app);
 // PositiveNumber prints its range as a 300-digit number.
 std::function<std::string(const std::string&)> greaterThan(double bound);
 std::function<std::string(const std::string&)> atLeast(double bound);
+// An integer in [lo, hi] ("must be in [1, 1024], got 100000").
+std::function<std::string(const std::string&)> integerIn(long long lo, long long hi);
+
+// The most worker threads --threads takes: more is no use on any machine Candela runs on, and
+// far more (100 000) made thread creation fail late, after the render, at the EXR write.
+inline constexpr int kMaxThreads = 1024;
 
 struct RunOverrides;
 // --spp, --seed, --threads for the commands that run a scene.

@@ -8,8 +8,12 @@
 namespace candela {
 
 void SceneContext::fail(const JsonLoc& at, const std::string& message) const {
-    throw InputError(doc_.location(at.pointer) + ": " +
-                     (at.path.empty() ? std::string("(top level)") : at.path) + ": " + message);
+    throw InputError(where(at) + ": " + message);
+}
+
+std::string SceneContext::where(const JsonLoc& at) const {
+    return doc_.location(at.pointer) + ": " +
+           (at.path.empty() ? std::string("(top level)") : at.path);
 }
 
 void SceneContext::checkKeys(const nlohmann::json& obj, const JsonLoc& at,

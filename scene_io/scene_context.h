@@ -33,6 +33,8 @@ class SceneContext {
         : doc_(doc), dir_(std::move(scene_dir)) {}
 
     [[noreturn]] void fail(const JsonLoc& at, const std::string& message) const;
+    // "file:line: key.path", the prefix of fail's messages, for messages raised later.
+    std::string where(const JsonLoc& at) const;
 
     // Unknown keys are errors (SPEC.md section 3).
     void checkKeys(const nlohmann::json& obj, const JsonLoc& at,

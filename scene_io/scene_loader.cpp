@@ -79,7 +79,8 @@ class Loader {
     void render(const json& v, const JsonLoc& at) {
         ctx_.object(v, at);
         ctx_.checkKeys(v, at, {"spp", "max_depth", "seed", "sampler", "light_sampling"});
-        if (auto* x = ctx_.find(v, "spp")) out_.spp = ctx_.integer(*x, at.key("spp"), 1, 1 << 24);
+        if (auto* x = ctx_.find(v, "spp"))
+            out_.spp = ctx_.integer(*x, at.key("spp"), 1, kMaxSamplesPerPoint);
         if (auto* x = ctx_.find(v, "max_depth"))
             out_.max_depth = ctx_.integer(*x, at.key("max_depth"), 0, 100000);
         if (auto* x = ctx_.find(v, "seed"))
@@ -106,14 +107,20 @@ class Loader {
         c.from = ctx_.vec3(ctx_.require(v, at, "from"), at.key("from"));
         c.to = ctx_.vec3(ctx_.require(v, at, "to"), at.key("to"));
         if (auto* x = ctx_.find(v, "up")) c.up = ctx_.vec3(*x, at.key("up"));
-        if (auto* x = ctx_.find(v, "fov_deg")) c.fov_deg = ctx_.number(*x, at.key("fov_deg"));
+        if (auto* x = ctx_.find(v, "fov_deg")) {
+            c.fov_deg = ctx_.number(*x, at.key("fov_deg"));
+            if (!(c.fov_deg > 0 && c.fov_deg < 180))
+                ctx_.fail(at.key("fov_deg"), "must be in (0, 180) degrees, got " + x->dump());
+        }
         if (auto* x = ctx_.find(v, "width")) c.width = ctx_.integer(*x, at.key("width"), 1, 65536);
         if (auto* x = ctx_.find(v, "height"))
             c.height = ctx_.integer(*x, at.key("height"), 1, 65536);
+        // What is left for the camera to refuse is the frame: 'from' = 'to', or 'up' along the
+        // view; named at 'to' and 'up'.
         try {
             PerspectiveCamera check(c.from, c.to, c.up, c.fov_deg, c.width, c.height);
         } catch (const InputError& e) {
-            ctx_.fail(at, e.what());
+            ctx_.fail(at.key(c.from == c.to ? "to" : "up"), e.what());
         }
         out_.camera = c;
     }
@@ -468,6 +475,7 @@ class Loader {
             const JsonLoc s = at.index(i);
             ctx_.object(v[i], s);
             SensorSpec spec;
+            std::string luxmap_at;
             const std::string type = ctx_.string(ctx_.require(v[i], s, "type"), s.key("type"));
             spec.name = ctx_.find(v[i], "name") ? ctx_.string(v[i]["name"], s.key("name"))
                                                 : "sensor" + std::to_string(i);
@@ -505,6 +513,7 @@ class Loader {
                 if (auto* x = ctx_.find(v[i], "luxmap")) {
                     if (!spec.grid) ctx_.fail(s.key("luxmap"), "a lux map needs a grid sensor");
                     spec.luxmap = ctx_.resolvePath(ctx_.string(*x, s.key("luxmap")));
+                    luxmap_at = ctx_.where(s.key("luxmap"));
                 }
             } else if (type == "radiance") {
                 ctx_.checkKeys(v[i], s, {"name", "type", "position", "direction", "spp"});
@@ -517,6 +526,7 @@ class Loader {
                           "unknown sensor type \"" + type + "\" (known: irradiance, radiance)");
             }
             out_.sensors.push_back(std::move(spec));
+            out_.outputs.luxmap_at.push_back(luxmap_at);
         }
     }
 
@@ -527,8 +537,12 @@ class Loader {
             // Defaults: next to the scene file, named after it.
             out_.outputs.exr = ctx_.resolvePath(stem + ".exr");
             out_.outputs.png = ctx_.resolvePath(stem + ".png");
-            if (!out_.sensors.empty())
+            out_.outputs.exr_at = out_.path + ": outputs.exr (default)";
+            out_.outputs.png_at = out_.path + ": outputs.png (default)";
+            if (!out_.sensors.empty()) {
                 out_.outputs.sensors = ctx_.resolvePath(stem + ".sensors.json");
+                out_.outputs.sensors_at = out_.path + ": outputs.sensors (default)";
+            }
             return;
         }
         ctx_.object(*v, at);
@@ -542,14 +556,17 @@ class Loader {
             else
                 ctx_.fail(at.key("png_exposure_EV"), "expected a number of EV or \"auto\"");
         }
-        auto path = [&](const char* key) -> std::string {
-            if (auto* x = ctx_.find(*v, key)) return ctx_.resolvePath(ctx_.string(*x, at.key(key)));
-            return "";
+        auto path = [&](const char* key, std::string* where) -> std::string {
+            auto* x = ctx_.find(*v, key);
+            if (!x) return "";
+            *where = ctx_.where(at.key(key));
+            return ctx_.resolvePath(ctx_.string(*x, at.key(key)));
         };
-        out_.outputs.exr = path("exr");
-        out_.outputs.png = path("png");
-        out_.outputs.sensors = path("sensors");
-        out_.outputs.falsecolor = path("falsecolor");
+        OutputSpec& o = out_.outputs;
+        o.exr = path("exr", &o.exr_at);
+        o.png = path("png", &o.png_at);
+        o.sensors = path("sensors", &o.sensors_at);
+        o.falsecolor = path("falsecolor", &o.falsecolor_at);
         if (auto* x = ctx_.find(*v, "spectral_bin_nm")) {
             out_.outputs.spectral_bin_nm = ctx_.positive(*x, at.key("spectral_bin_nm"));
             if (out_.outputs.spectral_bin_nm > maxNm() - minNm())

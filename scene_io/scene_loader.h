@@ -19,6 +19,9 @@
 
 namespace candela {
 
+// The most samples per pixel and per sensor point render.spp and --spp take (2^24).
+inline constexpr int kMaxSamplesPerPoint = 1 << 24;
+
 struct CameraSpec {
     Vec3 from{0, 0, 0}, to{0, 0, -1}, up{0, 1, 0};
     double fov_deg = 40;
@@ -30,6 +33,12 @@ struct OutputSpec {
     std::string png;
     std::string sensors;
     std::string falsecolor;  // false-colour luminance PNG (Candela extension)
+    // Where each was named ("scene.json:12: outputs.png", or the defaults' "scene.json:
+    // outputs.exr (default)"), and each sensor's luxmap (indexed as LoadedScene::sensors, empty
+    // for none), for messages about the files themselves: a missing folder, two keys naming one
+    // file (outputWrites in scene_loader.h).
+    std::string exr_at, png_at, sensors_at, falsecolor_at;
+    std::vector<std::string> luxmap_at;
     double spectral_bin_nm = 10.0;
     // Exposure of the PNG before the OCIO view, in EV (Candela extension); NaN means "auto"
     // (log-average luminance to 18% grey). Default 0, as `candela convert --to rgb`.
@@ -42,7 +51,7 @@ enum class LightSamplingRule { Auto, SolidAngle };
 struct LoadedScene {
     std::string path;
     SpectralSettings spectral;
-    int spp = 64;
+    int spp = 64;  // in [1, kMaxSamplesPerPoint]
     // Default 64 bounces (Russian roulette ends most paths far earlier): a closed room of
     // albedo 0.8 then loses < 1e-6 of its interreflected light. SPEC.md's example sets 16.
     int max_depth = 64;

@@ -245,6 +245,8 @@ TEST_CASE("bad input: exit 2, one message naming the problem, no output file", "
         {"convert " + q(good) + " --to jpeg -o " + q(out), "jpeg"},
         {"convert " + q(good) + " --to lab -o " + q(out), "reflective"},
         {"convert " + q(good) + " --to xyz --illuminant D66 -o " + q(out), "D66"},
+        {"convert " + q(good) + " --to luminance -o " + q(scratch("nowhere") / "x.exr"),
+         "output folder"},
     };
     for (const auto& c : cases) {
         const Run r = runCli(c.args);

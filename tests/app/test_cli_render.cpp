@@ -600,6 +600,44 @@ TEST_CASE("render bad input: an unknown option", "[io]") {
     expectBadInput(dir, "render tiny.json --bogus --quiet", {"--bogus"});
 }
 
+TEST_CASE("render bad input: --threads and --spp out of range", "[io]") {
+    // Refused as values out of range, not after the render (100 000 threads failed at the EXR
+    // write, 1e8 spp ran for ever while render.spp refuses it).
+    TempDir dir;
+    writeScene(dir, tinyScene(), "tiny.json");
+    expectBadInput(dir, "render tiny.json --threads 100000 --quiet", {"--threads", "1024"});
+    expectBadInput(dir, "measure tiny.json --spp 99999999", {"--spp", "16777216"});
+    expectBadInput(dir, "measure tiny.json --spp 0", {"--spp"});
+    expectBadInput(dir, "validate --threads 5000", {"--threads", "1024"});
+}
+
+TEST_CASE("render bad input: the camera's field of view and frame are named at their keys",
+          "[io]") {
+    TempDir dir;
+    json scene = tinyScene();
+    scene["camera"]["fov_deg"] = 200;
+    writeScene(dir, scene, "tiny.json");
+    expectBadInput(dir, "render tiny.json --quiet", {"camera.fov_deg", "(0, 180)", "200"});
+    // The line is fov_deg's own, not the camera object's.
+    const Run r = cli("render tiny.json --quiet", dir);
+    std::ifstream in(dir.work / "tiny.json");
+    int line = 0, fov_line = 0;
+    for (std::string text; std::getline(in, text);) {
+        ++line;
+        if (text.find("\"fov_deg\"") != std::string::npos) fov_line = line;
+    }
+    CHECK_THAT(r.err, Contains("tiny.json:" + std::to_string(fov_line) + ": camera.fov_deg"));
+    scene["camera"]["fov_deg"] = 40;
+    scene["camera"]["up"] = {0, 0, 1};
+    scene["camera"]["from"] = {0, 0, 5};
+    scene["camera"]["to"] = {0, 0, 0};
+    writeScene(dir, scene, "tiny.json");
+    expectBadInput(dir, "render tiny.json --quiet", {"camera.up", "parallel"});
+    scene["camera"]["to"] = scene["camera"]["from"];
+    writeScene(dir, scene, "tiny.json");
+    expectBadInput(dir, "render tiny.json --quiet", {"camera.to", "same point"});
+}
+
 TEST_CASE("render bad input: neither camera nor sensors", "[io]") {
     TempDir dir;
     json scene = tinyScene();
@@ -609,9 +647,10 @@ TEST_CASE("render bad input: neither camera nor sensors", "[io]") {
     expectBadInput(dir, "render tiny.json --quiet", {"tiny.json"});
 }
 
-// ---- other failures: exit 1, nothing left behind --------------------------------------------
+// ---- outputs that cannot be written: bad input, refused before the render -------------------
 
-TEST_CASE("render into a folder that does not exist exits 1 and leaves nothing", "[io]") {
+TEST_CASE("render into a folder that does not exist exits 2 naming the key and leaves nothing",
+          "[io]") {
     TempDir dir;
     json scene = tinyScene();
     scene["outputs"]["exr"] = "no/such/folder/tiny.exr";
@@ -619,28 +658,30 @@ TEST_CASE("render into a folder that does not exist exits 1 and leaves nothing",
     const std::set<std::string> before = listing(dir.work);
     const Run r = cli("render tiny.json --quiet", dir);
     INFO(r.err);
-    CHECK(r.exit_code == 1);
+    CHECK(r.exit_code == 2);
     CHECK(lineCount(r.err) == 1);
-    CHECK_THAT(r.err, Contains("no/such/folder"));
+    CHECK_THAT(r.err,
+               Contains("no/such/folder") && Contains("outputs.exr") && Contains("tiny.json:"));
     const std::set<std::string> after = listing(dir.work);
     INFO("files after: " << describe(after));
     CHECK(after == before);
 }
 
-TEST_CASE("render -o into a folder that does not exist exits 1 and leaves nothing", "[io]") {
+TEST_CASE("render -o into a folder that does not exist exits 2 naming -o and leaves nothing",
+          "[io]") {
     TempDir dir;
     writeScene(dir, tinyScene(), "tiny.json");
     const std::set<std::string> before = listing(dir.work);
     const Run r = cli("render tiny.json -o nowhere/x.exr --quiet", dir);
     INFO(r.err);
-    CHECK(r.exit_code == 1);
-    CHECK_THAT(r.err, Contains("nowhere"));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("nowhere") && Contains("-o"));
     CHECK(listing(dir.work) == before);
 }
 
-TEST_CASE("render whose last output cannot be written leaves no output at all", "[io]") {
-    // The EXR is written first; when the sensor JSON then fails, SPEC.md section 2 ("on failure
-    // no output file is left behind") is best met by leaving none of the run's files.
+TEST_CASE("render whose last output's folder is missing writes none of its outputs", "[io]") {
+    // The EXR is written first: the sensor JSON's missing folder is found before the render, so
+    // no file of the run is left, as SPEC.md section 2 asks of a failure.
     TempDir dir;
     json scene = tinyScene();
     scene["outputs"]["sensors"] = "no/such/folder/tiny.sensors.json";
@@ -648,10 +689,47 @@ TEST_CASE("render whose last output cannot be written leaves no output at all", 
     const std::set<std::string> before = listing(dir.work);
     const Run r = cli("render tiny.json --quiet", dir);
     INFO(r.err);
-    CHECK(r.exit_code == 1);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("outputs.sensors"));
     const std::set<std::string> after = listing(dir.work);
     INFO("files after: " << describe(after));
     CHECK(after == before);
+}
+
+TEST_CASE("render refuses two outputs naming one file: exit 2 naming both keys, nothing written",
+          "[io]") {
+    TempDir dir;
+    json scene = tinyScene();
+    auto refused = [&](const std::string& command, std::initializer_list<const char*> parts) {
+        writeScene(dir, scene, "tiny.json");
+        const std::set<std::string> start = listing(dir.work);
+        const Run r = cli(command, dir);
+        INFO(command << ": " << r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(lineCount(r.err) == 1);
+        CHECK_THAT(r.err, Contains("names the same file"));
+        for (const char* p : parts) CHECK_THAT(r.err, Contains(p));
+        CHECK(listing(dir.work) == start);
+    };
+    // The EXR and the PNG (the PNG would have replaced the EXR, exit 0).
+    scene["outputs"]["png"] = scene["outputs"]["exr"];
+    refused("render tiny.json --quiet", {"outputs.png", "outputs.exr"});
+    // The same file spelled two ways.
+    scene["outputs"]["png"] = "./" + scene["outputs"]["exr"].get<std::string>();
+    refused("render tiny.json --quiet", {"outputs.png", "outputs.exr"});
+    // -o onto the PNG.
+    scene["outputs"]["png"] = "tiny.png";
+    refused("render tiny.json -o tiny.png --quiet", {"outputs.png", "-o"});
+    // A grid sensor's lux map onto the EXR (the EXR used to end up holding the PNG, exit 0).
+    scene["sensors"][0]["luxmap"] = "tiny.exr";
+    refused("render tiny.json --quiet", {"sensors[0].luxmap", "outputs.exr"});
+    scene["sensors"][0].erase("luxmap");
+    // A directory as an output.
+    scene["outputs"]["png"] = ".";
+    writeScene(dir, scene, "tiny.json");
+    const Run r = cli("render tiny.json --quiet", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("outputs.png") && Contains("is a folder"));
 }
 
 TEST_CASE("render.light_sampling names the strategy in the EXR header", "[io]") {
