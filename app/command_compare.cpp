@@ -141,13 +141,22 @@ int runCompare(const CompareCommand& cmd) {
     if (original.sensors.empty() && !original.camera)
         throw InputError(cmd.scene + ": the scene has neither sensors nor a camera to compare");
 
-    std::vector<Run> runs;
-    double exposure_EV = std::nan("");
-    for (size_t i = 0; i < names.size(); ++i) {
-        const SpectrumOverride o{spectra[i], equal};
+    // Every spectrum's scene first, so one that cannot be scaled (no visible light at equal lm)
+    // is refused before any run, and the pictures are written only once every run is done: a
+    // failure leaves no file behind (SPEC.md section 2).
+    std::vector<SpectrumOverride> overrides;
+    for (const Spectrum& sp : spectra) overrides.push_back({sp, equal});
+    std::vector<LoadedScene> scenes;
+    for (const SpectrumOverride& o : overrides) {
         LoadOptions options;
         options.override_spectrum = &o;
-        const LoadedScene s = loadScene(cmd.scene, options);
+        scenes.push_back(loadScene(cmd.scene, options));
+    }
+    std::vector<Run> runs;
+    std::vector<Rgb8Image> pictures;
+    double exposure_EV = std::nan("");
+    for (size_t i = 0; i < names.size(); ++i) {
+        const LoadedScene& s = scenes[i];
         Run run;
         run.spectrum = names[i];
         if (!s.sensors.empty()) run.sensors = runSensors(s, cmd.run, nullptr);
@@ -165,10 +174,12 @@ int runCompare(const CompareCommand& cmd) {
             run.picture =
                 (png.parent_path() / (png.stem().string() + "." + safeName(names[i]) + ".png"))
                     .string();
-            writePng(run.picture, displayPicture(image, exposure_EV));
+            pictures.push_back(displayPicture(image, exposure_EV));
         }
         runs.push_back(std::move(run));
     }
+    for (size_t i = 0, p = 0; i < runs.size(); ++i)
+        if (!runs[i].picture.empty()) writePng(runs[i].picture, pictures[p++]);
     // Ratio of run r's mean of quantity q at sensor k to run 1's; NaN where run 1's is 0.
     auto ratio = [&](const Run& r, size_t k, int q) {
         const double m0 = runs[0].means[k][q];

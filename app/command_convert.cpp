@@ -49,13 +49,14 @@ std::string extensionOf(const std::string& path) {
     return e;
 }
 
-// What the output file records about where it came from (the input's own strings, less the
-// spectral layout's, which no longer apply).
+// What the output file records about where it came from (the input's own strings, less those
+// describing its spectral layout, its bins' estimator and its XYZ planes, which the output does
+// not have: an XYZ output under the 1964 observer kept the input's "CIE 1931" XYZDefinition).
 std::map<std::string, std::string> provenance(const SpectralImage& img, const ConvertCommand& cmd) {
     std::map<std::string, std::string> a;
     for (const auto& [k, v] : img.attributes())
-        if (k != "spectralLayoutVersion" && k != "emissiveUnits" &&
-            !(k.size() > 5 && k.ends_with("Units")))
+        if (k != "spectralLayoutVersion" && k != "emissiveUnits" && k != "spectralBinEstimator" &&
+            k != "XYZDefinition" && !(k.size() > 5 && k.ends_with("Units")))
             a[k] = v;
     a["convertedFrom"] = cmd.input;
     a["conversion"] = "candela convert --to " + cmd.to;

@@ -352,6 +352,30 @@ TEST_CASE("compare with a camera writes one picture per spectrum at the first's 
     CHECK(blue_d65 > blue_e);
 }
 
+TEST_CASE("compare refuses a spectrum it cannot scale before writing any picture", "[io]") {
+    // At equal lm an ultraviolet-only spectrum has no lumens to scale by. It is the second: the
+    // first's picture used to be written before the second failed (exit 2, one file left).
+    TempDir dir;
+    const json scene = {
+        {"format", "candela/1"},
+        {"render", {{"spp", 1}}},
+        {"camera", {{"from", {0, 0, 0}}, {"to", {0, 0, -1}}, {"width", 4}, {"height", 4}}},
+        {"lights",
+         {{{"type", "dome"},
+           {"spectrum", "E"},
+           {"radiance", {{"value", 100}, {"unit", "cd/m2"}}}}}},
+        {"spectral", {{"min_nm", 200}, {"max_nm", 830}}},
+        {"outputs", {{"png", "sky.png"}}}};
+    writeScene(dir, scene);
+    writeText(dir.work / "uv.csv", "200,1\n300,1\n");
+    const std::set<std::string> before = listing(dir.work);
+    const Run r = cli("compare scene.json --spectra A,uv.csv --equal lm", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(lineCount(r.err) == 1);
+    CHECK(listing(dir.work) == before);
+}
+
 TEST_CASE("compare bad input: exit 2, one message naming the problem, nothing written", "[io]") {
     TempDir dir;
     writeScene(dir, pointLightScene());

@@ -154,11 +154,19 @@ TEST_CASE("a reflective patch gives the CIELAB of its reflectance under D50 and 
     }
     // A perfect white is Y = 100 under the illuminant.
     const fs::path white = scratch("white.exr");
-    writeSpectralExr(white.string(), binned(Spectrum::constant(1.0), SpectralKind::Reflective));
+    SpectralImage white_image = binned(Spectrum::constant(1.0), SpectralKind::Reflective);
+    // As render writes them: they describe the input's bins and XYZ planes, not the output's.
+    white_image.attributes()["XYZDefinition"] = "CIE 1931 2 deg, ...";
+    white_image.attributes()["spectralBinEstimator"] = "mean of the wavelength samples ...";
+    writeSpectralExr(white.string(), white_image);
     const fs::path out = scratch("white_xyz.exr");
     REQUIRE(runCli("convert " + q(white) + " --to xyz --illuminant A --observer 1964 -o " + q(out))
                 .code == 0);
-    CHECK(readExrPlanes(out.string()).find("Y")->values[0] == Approx(100.0).epsilon(1e-6));
+    const auto planes = readExrPlanes(out.string());
+    CHECK(planes.find("Y")->values[0] == Approx(100.0).epsilon(1e-6));
+    CHECK(planes.attributes.at("observer") == "CIE 1964 10 deg");
+    CHECK(planes.attributes.count("XYZDefinition") == 0);
+    CHECK(planes.attributes.count("spectralBinEstimator") == 0);
 }
 
 TEST_CASE("rgb and falsecolor pictures are written", "[io]") {
