@@ -23,11 +23,12 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/output_targets.h"
 #include "app/scene_run.h"
 #include "app/spectrum_argument.h"
 #include "picture_io/display_picture.h"
-#include "scene_io/scene_spectra.h"
 #include "picture_io/sensor_json.h"
+#include "scene_io/scene_spectra.h"
 #include "spectral/error.h"
 #include "spectral/human_response.h"
 
@@ -124,6 +125,16 @@ std::array<double, kQuantityCount> meansOf(const SensorResult& r) {
     return m;
 }
 
+// Spectrum `name`'s picture: next to outputs.png, or next to the scene file when the scene
+// names no PNG, with the spectrum's name before the extension.
+std::string picturePath(const LoadedScene& s, const std::string& scene_path,
+                        const std::string& name) {
+    const std::filesystem::path png =
+        !s.outputs.png.empty() ? std::filesystem::path(s.outputs.png)
+                               : std::filesystem::path(scene_path).replace_extension(".png");
+    return (png.parent_path() / (png.stem().string() + "." + safeName(name) + ".png")).string();
+}
+
 int runCompare(const CompareCommand& cmd) {
     validateOverrides(cmd.run);
     const EqualAmount equal = equalAmountFromName(cmd.equal);
@@ -141,22 +152,30 @@ int runCompare(const CompareCommand& cmd) {
     if (original.sensors.empty() && !original.camera)
         throw InputError(cmd.scene + ": the scene has neither sensors nor a camera to compare");
 
-    // Every spectrum's scene first, so one that cannot be scaled (no visible light at equal lm)
-    // is refused before any run, and the pictures are written only once every run is done: a
+    // Every spectrum's scene is loaded once first (and dropped: one scene in memory at a time),
+    // so one that cannot be scaled (no visible light at equal lm) is refused before any run, and
+    // the pictures' paths are checked; the pictures are written once every run is done. So a
     // failure leaves no file behind (SPEC.md section 2).
     std::vector<SpectrumOverride> overrides;
     for (const Spectrum& sp : spectra) overrides.push_back({sp, equal});
-    std::vector<LoadedScene> scenes;
-    for (const SpectrumOverride& o : overrides) {
+    auto load = [&](size_t i) {
         LoadOptions options;
-        options.override_spectrum = &o;
-        scenes.push_back(loadScene(cmd.scene, options));
-    }
+        options.override_spectrum = &overrides[i];
+        return loadScene(cmd.scene, options);
+    };
+    for (size_t i = 0; i < names.size(); ++i) load(i);
+    std::vector<OutputTarget> picture_targets;
+    if (original.camera)
+        for (const std::string& n : names)
+            picture_targets.push_back(
+                {picturePath(original, cmd.scene, n), "--spectra " + n + " (its picture)"});
+    checkOutputTargets(picture_targets);
+
     std::vector<Run> runs;
     std::vector<Rgb8Image> pictures;
     double exposure_EV = std::nan("");
     for (size_t i = 0; i < names.size(); ++i) {
-        const LoadedScene& s = scenes[i];
+        const LoadedScene s = load(i);
         Run run;
         run.spectrum = names[i];
         if (!s.sensors.empty()) run.sensors = runSensors(s, cmd.run, nullptr);
@@ -167,13 +186,7 @@ int runCompare(const CompareCommand& cmd) {
                 exposure_EV = std::isnan(s.outputs.png_exposure_EV)
                                   ? autoExposure_EV(image.findPlane("Y")->values)
                                   : s.outputs.png_exposure_EV;
-            // Next to outputs.png, or next to the scene file when the scene names no PNG.
-            const std::filesystem::path png =
-                !s.outputs.png.empty() ? std::filesystem::path(s.outputs.png)
-                                       : std::filesystem::path(cmd.scene).replace_extension(".png");
-            run.picture =
-                (png.parent_path() / (png.stem().string() + "." + safeName(names[i]) + ".png"))
-                    .string();
+            run.picture = picturePath(s, cmd.scene, names[i]);
             pictures.push_back(displayPicture(image, exposure_EV));
         }
         runs.push_back(std::move(run));

@@ -17,6 +17,7 @@
 #include "app/commands.h"
 #include "app/memory_estimate.h"
 #include "app/mpi_world.h"
+#include "app/output_targets.h"
 #include "app/progress.h"
 #include "app/progressive_run.h"
 #include "app/scene_run.h"
@@ -52,15 +53,13 @@ void writeText(const std::string& path, const std::string& text) {
     out.commit();
 }
 
-// A file `render` will write and where it was named ("scene.json:12: outputs.png", "-o").
-struct OutputTarget {
-    std::string path, where;
-};
-
 // The files this render writes: the camera's only with a camera, the sensor JSON only with
-// sensors, a lux map per grid sensor that names one.
-std::vector<OutputTarget> outputTargets(const LoadedScene& s, bool exr_from_option) {
+// sensors, a lux map per grid sensor that names one, and the checkpoint if asked for (an output
+// named like it would replace it at the end of the run).
+std::vector<OutputTarget> outputTargets(const LoadedScene& s, bool exr_from_option,
+                                        const std::string& checkpoint) {
     std::vector<OutputTarget> t;
+    if (!checkpoint.empty()) t.push_back({checkpoint, "--checkpoint"});
     const OutputSpec& o = s.outputs;
     if (s.camera) {
         if (!o.exr.empty()) t.push_back({o.exr, exr_from_option ? "-o" : o.exr_at});
@@ -72,27 +71,6 @@ std::vector<OutputTarget> outputTargets(const LoadedScene& s, bool exr_from_opti
         if (!s.sensors[i].luxmap.empty())
             t.push_back({s.sensors[i].luxmap, i < o.luxmap_at.size() ? o.luxmap_at[i] : ""});
     return t;
-}
-
-// Bad outputs are bad input (exit 2), refused before a long render rather than after it: a
-// folder that does not exist, a path that is a folder, two keys naming one file (the second
-// would overwrite the first: an EXR replaced by a lux map's PNG).
-void checkOutputTargets(const std::vector<OutputTarget>& targets) {
-    namespace fs = std::filesystem;
-    std::vector<std::pair<fs::path, const OutputTarget*>> seen;
-    for (const OutputTarget& t : targets) {
-        const fs::path file = fs::absolute(t.path);
-        if (!fs::is_directory(file.parent_path()))
-            throw InputError(t.where + ": output folder " + file.parent_path().string() +
-                             " does not exist (" + t.path + ")");
-        if (fs::is_directory(file)) throw InputError(t.where + ": " + t.path + " is a folder");
-        const fs::path same = fs::weakly_canonical(file);
-        for (const auto& [other, first] : seen)
-            if (other == same)
-                throw InputError(t.where + ": names the same file as " + first->where + " (" +
-                                 t.path + ")");
-        seen.emplace_back(same, &t);
-    }
 }
 
 // Refuses (InputError, exit 2) before any work when the camera's film and image would not fit in
@@ -132,7 +110,8 @@ int runRender(const RenderCommand& cmd) {
     const int spp = effectiveSpp(scene, cmd.run);
 
     // Fail before a long render, not after it, if an output cannot be written.
-    checkOutputTargets(outputTargets(scene, !cmd.exr.empty()));
+    // (Bad input, exit 2: a lux map named like the EXR used to replace it.)
+    checkOutputTargets(outputTargets(scene, !cmd.exr.empty(), cmd.progressive.checkpoint));
     SpectralExrWriteOptions exr_options;
     exr_options.threads = cmd.run.threads;
     checkRenderMemory(scene, cmd.scene, spp, exr_options);

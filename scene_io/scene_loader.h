@@ -19,7 +19,8 @@
 
 namespace candela {
 
-// The most samples per pixel and per sensor point render.spp and --spp take (2^24).
+// The most samples per pixel and per sensor point render.spp and --spp take (2^24; a sensor's own
+// "spp" key takes up to 2^26).
 inline constexpr int kMaxSamplesPerPoint = 1 << 24;
 
 struct CameraSpec {

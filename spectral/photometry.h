@@ -1,7 +1,9 @@
 // Photometry: radiometric spectral quantities to photometric ones,
 //   P_v = K_m * integral over 360-830 nm of V(l) P_e,l(l) dl,   K_m = 683.002 lm/W,
-// with V = CIE 1931 y-bar (CIE 15:2004; SPEC.md section 1). One function per quantity so the
-// unit of every call site is explicit; all share the same integral.
+// with V = CIE 1931 y-bar (CIE 15:2004; SPEC.md section 1). Two rules: the CIE 15 summation for
+// reports of a spectrum (photometricIntegral(s), luminousEfficacy_lm_W), and the integral of the
+// spectrum as the renderer holds it for lights and what sensors read (the ranged functions and
+// the one-per-quantity helpers, whose names make the unit of every call site explicit).
 #pragma once
 
 #include "spectral/constants.h"
@@ -15,8 +17,9 @@ double photometricIntegral(const Spectrum& spectral_quantity_per_nm);
 // The photometric value of a light in a scene that simulates [min_nm, max_nm], as simulated:
 // V and s as the renderer holds them, linear on the 1 nm grid from min_nm, integrated exactly
 // (integrate.h, integrateProductOnGrid). What lights' amounts are scaled by and sensors report
-// for delta lights. Within about 1e-5 of the above for smooth spectra over 360-830 nm; for a
-// spectrum with a step, the summation above is off by up to half its interval times the step.
+// for delta lights. Within a few 1e-5 of the above for smooth spectra over 360-830 nm (4e-5 for
+// the 5 nm D65 table); for a spectrum with a step, the summation above is off by up to half its
+// interval times the step.
 double photometricIntegral(const Spectrum& spectral_quantity_per_nm, double min_nm, double max_nm);
 // The radiometric total over [min_nm, max_nm] as simulated (the trapezoid rule on that grid).
 double radiometricIntegral(const Spectrum& spectral_quantity_per_nm, double min_nm, double max_nm);

@@ -25,7 +25,10 @@ namespace {
 
 constexpr int kSobolReplicates = 16;  // see Tally
 
-// Exact integrals of a delta light's spectral amount S: over the scene range, photometric, bins.
+// Integrals of a delta light's spectral amount S as the renderer holds it (linear on its 1 nm
+// grid): over the scene range, photometric, bins. Through panes S times their transmittance is
+// taken as linear between the grid's nodes too (the renderer multiplies by T at the sampled
+// wavelength), within about 1e-6 for smooth transmittances.
 struct DeltaIntegrals {
     const Light* light;
     double radiometric, photometric;

@@ -8,9 +8,9 @@
 // geometric factor per point, and at equal watts the lux of spectrum S are the written scene's
 // times K(S) / K(D65), K the luminous efficacy over 360-830 nm. The efficacies are computed
 // here from the CIE CSV files in data/cie (1 nm trapezoid sums of the linearly interpolated
-// tables), independently of spectral/. The product's lux follow the CIE 15 summation at the
-// table's own interval (5 nm for D65 and F11, 1 nm for A), which differs from these sums by
-// < 1e-4; the ratios are checked to 1e-3, as the issue asks.
+// tables), independently of spectral/. The product's lux are integrals of the spectra as the
+// renderer holds them (linear on its 1 nm grid, spectral/integrate.h), which differ from these
+// sums by < 1e-4; the ratios are checked to 1e-3, as the issue asks.
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -352,7 +352,8 @@ TEST_CASE("compare with a camera writes one picture per spectrum at the first's 
     CHECK(blue_d65 > blue_e);
 }
 
-TEST_CASE("compare refuses a spectrum it cannot scale before writing any picture", "[io]") {
+TEST_CASE("compare refuses a spectrum it cannot scale or a picture name twice, writing none",
+          "[io]") {
     // At equal lm an ultraviolet-only spectrum has no lumens to scale by. It is the second: the
     // first's picture used to be written before the second failed (exit 2, one file left).
     TempDir dir;
@@ -373,6 +374,12 @@ TEST_CASE("compare refuses a spectrum it cannot scale before writing any picture
     INFO(r.err);
     CHECK(r.exit_code == 2);
     CHECK(lineCount(r.err) == 1);
+    CHECK(listing(dir.work) == before);
+    // Two spectra whose pictures would have one name: the second replaced the first.
+    const Run twice = cli("compare scene.json --spectra A,A", dir);
+    INFO(twice.err);
+    CHECK(twice.exit_code == 2);
+    CHECK_THAT(twice.err, Contains("names the same file") && Contains("sky.A.png"));
     CHECK(listing(dir.work) == before);
 }
 

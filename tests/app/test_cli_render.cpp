@@ -724,6 +724,8 @@ TEST_CASE("render refuses two outputs naming one file: exit 2 naming both keys, 
     scene["sensors"][0]["luxmap"] = "tiny.exr";
     refused("render tiny.json --quiet", {"sensors[0].luxmap", "outputs.exr"});
     scene["sensors"][0].erase("luxmap");
+    // The checkpoint and the EXR (the EXR, written last, replaced the checkpoint).
+    refused("render tiny.json --checkpoint tiny.exr --quiet", {"outputs.exr", "--checkpoint"});
     // A directory as an output.
     scene["outputs"]["png"] = ".";
     writeScene(dir, scene, "tiny.json");

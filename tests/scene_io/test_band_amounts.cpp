@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "scene_io/scene_loader.h"
 #include "transport/sensor.h"
@@ -59,6 +60,41 @@ TEST_CASE("a band-pass dome reads back its radiance and luminance", "[io][statis
         INFO("cd/m2: " << v.photometric[0] << " +- " << v.photometric_stderr[0]);
         CHECK(std::abs(v.photometric[0] - 1000) <= 4 * v.photometric_stderr[0] + 1e-4);
         CHECK(v.photometric_stderr[0] < 0.1);
+    }
+}
+
+TEST_CASE("a band-pass sphere emitter of flux Phi gives E = Phi / (4 pi d^2), sampled",
+          "[io][statistical]") {
+    // A Lambertian sphere of uniform radiance L and radius r emits Phi = 4 pi^2 r^2 L and gives a
+    // plane facing its centre at d the irradiance pi L (r / d)^2 = Phi / (4 pi d^2). Its light is
+    // sampled (area light), so this checks the flux rule through the estimator, where the point
+    // light's totals above come from the same integrals the amount was scaled by.
+    const std::string sensor =
+        R"({"name": "e", "type": "irradiance", "normal": [0, 1, 0], "points": [[0, 0, 0]]})";
+    for (const char* band : kBands) {
+        INFO(band);
+        for (const auto& [value, unit] : {std::pair<double, std::string>{10, "W"},
+                                          std::pair<double, std::string>{1000, "lm"}}) {
+            const std::string text = std::string(R"({"format": "candela/1",
+                "materials": {"black": {"type": "diffuse", "albedo": 0}},
+                "shapes": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.1,
+                            "material": "black", "emission": {"spectrum": )") +
+                                     band + R"(, "flux": {"value": )" + std::to_string(value) +
+                                     R"(, "unit": ")" + unit + R"("}}}], "sensors": [)" + sensor +
+                                     "]}";
+            const LoadedScene s = loadSceneFromText(text, "band.json", ".");
+            SensorSettings settings;
+            settings.spp = 4096;
+            settings.seed = 5;
+            const SensorResult r = evaluateSensors(*s.scene, s.sensors, settings).at(0);
+            const bool lm = unit == "lm";
+            const double got = lm ? r.photometric[0] : r.radiometric[0];
+            const double err = lm ? r.photometric_stderr[0] : r.radiometric_stderr[0];
+            const double expected = value / (4 * M_PI * 4);
+            INFO(unit << ": " << got << " +- " << err << ", expected " << expected);
+            CHECK(std::abs(got - expected) <= 4 * err + 1e-6 * expected);
+            CHECK(err < 2e-3 * expected);
+        }
     }
 }
 

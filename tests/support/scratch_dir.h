@@ -18,6 +18,9 @@ class ScratchDir {
     explicit ScratchDir(const std::string& prefix)
         : path_(std::filesystem::temp_directory_path() /
                 (prefix + "-" + std::to_string(::getpid()))) {
+        // A folder left by a killed process whose id has come round again: start empty.
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
         std::filesystem::create_directories(path_);
     }
     ~ScratchDir() {

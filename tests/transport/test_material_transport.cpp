@@ -568,11 +568,19 @@ TEST_CASE("rough glass and a panel on either side: int f L |cos| dw by Product a
         ray.direction = -wo;
         PathSettings ps;
         ps.max_depth = 1;
+        double stderr_product = 0;
         for (const LightSampling how : {LightSampling::Product, LightSampling::SolidAngle}) {
             ps.before_diffuse = how;
             const Estimate e = test::radianceAt550(scene, ray, 200000, 9, 0, ps);
             INFO((how == LightSampling::Product ? "product" : "solid angle"));
             checkEstimate(e, expected, 0.004);
+            if (how == LightSampling::Product) stderr_product = e.stderr_;
+            // The rough cases with the panel 1 m off the plane on the eye's side: the receiver's
+            // cosine is the integrand's shape there (0.21 and 0.19 of solid angle's error); a
+            // glass vertex that left it out (as before ProductTwoSided) had solid angle's.
+            if (how == LightSampling::SolidAngle && c.alpha == 0.3 && std::abs(c.panel_z) == 1.0 &&
+                c.panel_z * c.eye.z > 0)
+                CHECK(stderr_product < 0.5 * e.stderr_);
         }
     }
 }
