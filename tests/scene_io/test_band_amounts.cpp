@@ -8,6 +8,7 @@
 // sampled estimates and to rounding for the exact ones.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <utility>
 
@@ -22,15 +23,24 @@ namespace {
 const char* const kBands[] = {R"({"nm": [500, 600], "values": [1, 1]})",
                               R"({"nm": [502.5, 597.3], "values": [1, 1]})"};
 
-std::vector<SensorResult> measure(const std::string& lights, const std::string& sensors) {
-    const std::string text =
-        R"({"format": "candela/1", "lights": [)" + lights + R"(], "sensors": [)" + sensors + "]}";
+// The sensors of a scene file's text, 4096 paths per point.
+std::vector<SensorResult> measureText(const std::string& text, uint64_t seed) {
     const LoadedScene s = loadSceneFromText(text, "band.json", ".");
     SensorSettings settings;
     settings.spp = 4096;
-    settings.seed = 3;
+    settings.seed = seed;
     return evaluateSensors(*s.scene, s.sensors, settings);
 }
+
+std::vector<SensorResult> measure(const std::string& lights, const std::string& sensors) {
+    return measureText(
+        R"({"format": "candela/1", "lights": [)" + lights + R"(], "sensors": [)" + sensors + "]}",
+        3);
+}
+
+// An irradiance sensor at the origin facing +y, under the lights at y = 2.
+const char* const kSensorBelow =
+    R"({"name": "e", "type": "irradiance", "normal": [0, 1, 0], "points": [[0, 0, 0]]})";
 
 double binSum(const SensorResult& r) {
     double sum = 0;
@@ -69,8 +79,6 @@ TEST_CASE("a band-pass sphere emitter of flux Phi gives E = Phi / (4 pi d^2), sa
     // plane facing its centre at d the irradiance pi L (r / d)^2 = Phi / (4 pi d^2). Its light is
     // sampled (area light), so this checks the flux rule through the estimator, where the point
     // light's totals above come from the same integrals the amount was scaled by.
-    const std::string sensor =
-        R"({"name": "e", "type": "irradiance", "normal": [0, 1, 0], "points": [[0, 0, 0]]})";
     for (const char* band : kBands) {
         INFO(band);
         for (const auto& [value, unit] : {std::pair<double, std::string>{10, "W"},
@@ -80,13 +88,9 @@ TEST_CASE("a band-pass sphere emitter of flux Phi gives E = Phi / (4 pi d^2), sa
                 "shapes": [{"type": "sphere", "center": [0, 2, 0], "radius": 0.1,
                             "material": "black", "emission": {"spectrum": )") +
                                      band + R"(, "flux": {"value": )" + std::to_string(value) +
-                                     R"(, "unit": ")" + unit + R"("}}}], "sensors": [)" + sensor +
-                                     "]}";
-            const LoadedScene s = loadSceneFromText(text, "band.json", ".");
-            SensorSettings settings;
-            settings.spp = 4096;
-            settings.seed = 5;
-            const SensorResult r = evaluateSensors(*s.scene, s.sensors, settings).at(0);
+                                     R"(, "unit": ")" + unit + R"("}}}], "sensors": [)" +
+                                     kSensorBelow + "]}";
+            const SensorResult r = measureText(text, 5).at(0);
             const bool lm = unit == "lm";
             const double got = lm ? r.photometric[0] : r.radiometric[0];
             const double err = lm ? r.photometric_stderr[0] : r.radiometric_stderr[0];
@@ -100,8 +104,7 @@ TEST_CASE("a band-pass sphere emitter of flux Phi gives E = Phi / (4 pi d^2), sa
 
 TEST_CASE("a band-pass point light: E = I / d^2 in W/m2 and lx, and its bins add up to E",
           "[io][analytic]") {
-    const std::string sensor =
-        R"({"name": "e", "type": "irradiance", "normal": [0, 1, 0], "points": [[0, 0, 0]]})";
+    const std::string sensor = kSensorBelow;
     for (const char* band : kBands) {
         INFO(band);
         const SensorResult w =
