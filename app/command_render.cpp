@@ -107,6 +107,11 @@ int runRender(const RenderCommand& cmd) {
     if (!scene.camera && scene.sensors.empty())
         throw InputError(cmd.scene +
                          ": the scene has neither a camera nor sensors: nothing to render");
+    // -o asks for the camera's EXR: without a camera it used to be ignored in silence.
+    if (!cmd.exr.empty() && !scene.camera)
+        throw InputError("-o " + cmd.exr + ": " + cmd.scene +
+                         " has no camera, so there is no EXR to write (its sensors go to "
+                         "outputs.sensors)");
     const int spp = effectiveSpp(scene, cmd.run);
 
     // Fail before a long render, not after it, if an output cannot be written.

@@ -638,6 +638,14 @@ TEST_CASE("render bad input: the camera's field of view and frame are named at t
     expectBadInput(dir, "render tiny.json --quiet", {"camera.to", "same point"});
 }
 
+TEST_CASE("render bad input: -o for a scene without a camera", "[io]") {
+    TempDir dir;
+    json scene = tinyScene();
+    scene.erase("camera");
+    writeScene(dir, scene, "tiny.json");
+    expectBadInput(dir, "render tiny.json -o x.exr --quiet", {"-o", "no camera"});
+}
+
 TEST_CASE("render bad input: neither camera nor sensors", "[io]") {
     TempDir dir;
     json scene = tinyScene();
