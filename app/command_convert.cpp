@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/output_targets.h"
 #include "picture_io/falsecolor.h"
 #include "picture_io/image_colorimetry.h"
 #include "picture_io/lux_map.h"
@@ -159,11 +160,8 @@ int runConvert(const ConvertCommand& cmd) {
     if (!cmd.quantity.empty() && cmd.quantity != "luminance" && !gridQuantity(cmd.quantity))
         throw InputError("--quantity: unknown quantity \"" + cmd.quantity +
                          "\" (known: " + knownQuantities() + ")");
-    // An output nowhere to go is a bad -o (exit 2), as for render's outputs.
-    const std::filesystem::path out = std::filesystem::absolute(cmd.output);
-    if (!std::filesystem::is_directory(out.parent_path()))
-        throw InputError("-o " + cmd.output + ": output folder " + out.parent_path().string() +
-                         " does not exist");
+    // An output nowhere to go is a bad -o (exit 2), checked as render's outputs are.
+    checkOutputTargets({{cmd.output, "-o"}});
     if (extensionOf(cmd.input) == ".json") return runLuxMap(cmd);
     // A spectral EXR holds radiance (S0, W/m2/sr/nm): its photometric map is luminance. Illuminance
     // and irradiance maps (and the section 6 quantities) come from sensor grids (a sensor JSON),

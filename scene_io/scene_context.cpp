@@ -65,13 +65,12 @@ int SceneContext::integer(const nlohmann::json& v, const JsonLoc& at, int min_va
         !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()))
         fail(at, "expected an integer");
     const double d = v.get<double>();
-    // 1e400 parses as infinity, which v.dump() would print as null.
-    if (!std::isfinite(d))
-        fail(at, "must be in [" + std::to_string(min_value) + ", " + std::to_string(max_value) +
-                     "], got a number beyond a double's range");
-    if (d < min_value || d > max_value)
-        fail(at, "must be in [" + std::to_string(min_value) + ", " + std::to_string(max_value) +
-                     "], got " + v.dump());
+    if (!(d >= min_value && d <= max_value))
+        fail(at,
+             "must be in [" + std::to_string(min_value) + ", " + std::to_string(max_value) +
+                 "], got " +
+                 // 1e400 parses as infinity, which v.dump() would print as null.
+                 (std::isfinite(d) ? v.dump() : std::string("a number beyond a double's range")));
     return static_cast<int>(d);
 }
 

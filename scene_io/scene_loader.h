@@ -37,7 +37,7 @@ struct OutputSpec {
     // Where each was named ("scene.json:12: outputs.png", or the defaults' "scene.json:
     // outputs.exr (default)"), and each sensor's luxmap (indexed as LoadedScene::sensors, empty
     // for none), for messages about the files themselves: a missing folder, two keys naming one
-    // file (outputWrites in scene_loader.h).
+    // file (render's checks, app/output_targets.h).
     std::string exr_at, png_at, sensors_at, falsecolor_at;
     std::vector<std::string> luxmap_at;
     double spectral_bin_nm = 10.0;

@@ -66,6 +66,11 @@ double integrateProductOnGrid(const std::function<double(double)>& w, const Spec
     return sum;
 }
 
+double integrateProductOnGrid(const Spectrum& w, const Spectrum& s, double grid_min_nm,
+                              double lo_nm, double hi_nm) {
+    return integrateProductOnGrid([&w](double l) { return w(l); }, s, grid_min_nm, lo_nm, hi_nm);
+}
+
 double integrateOnGrid(const Spectrum& s, double grid_min_nm, double lo_nm, double hi_nm) {
     return integrateProductOnGrid([](double) { return 1.0; }, s, grid_min_nm, lo_nm, hi_nm);
 }

@@ -42,7 +42,10 @@ double integrateVisibleProduct(const Spectrum& weight, const Spectrum& s);
 // spectrum (a band-pass table starting at a non-zero value) at 5 nm and was off by 4% for a
 // 100 nm band. A step is a 1 nm ramp on the grid.
 double integrateOnGrid(const Spectrum& s, double grid_min_nm, double lo_nm, double hi_nm);
+// Both in (unit of w) x (unit of s) x nm.
 double integrateProductOnGrid(const std::function<double(double)>& w, const Spectrum& s,
                               double grid_min_nm, double lo_nm, double hi_nm);
+double integrateProductOnGrid(const Spectrum& w, const Spectrum& s, double grid_min_nm,
+                              double lo_nm, double hi_nm);
 
 }  // namespace candela

@@ -15,9 +15,8 @@ double photometricIntegral(const Spectrum& s) {
 double photometricIntegral(const Spectrum& s, double min_nm, double max_nm) {
     // V is zero outside 360-830 nm on the grid too (but for the 1 nm ramps at its ends, as
     // the renderer's table has them).
-    const Spectrum& v = cie1931().y;
     return kLuminousEfficacyMax_lm_W *
-           integrateProductOnGrid([&v](double l) { return v(l); }, s, min_nm, min_nm, max_nm);
+           integrateProductOnGrid(cie1931().y, s, min_nm, min_nm, max_nm);
 }
 
 double radiometricIntegral(const Spectrum& s, double min_nm, double max_nm) {

@@ -27,8 +27,8 @@ constexpr int kSobolReplicates = 16;  // see Tally
 
 // Integrals of a delta light's spectral amount S as the renderer holds it (linear on its 1 nm
 // grid): over the scene range, photometric, bins. Through panes S times their transmittance is
-// taken as linear between the grid's nodes too (the renderer multiplies by T at the sampled
-// wavelength), within about 1e-6 for smooth transmittances.
+// taken as linear between the grid's nodes too, where the renderer multiplies by T at the
+// sampled wavelength: a difference of second order in the 1 nm spacing, not measured.
 struct DeltaIntegrals {
     const Light* light;
     double radiometric, photometric;

@@ -38,25 +38,23 @@ SpectralEstimator::SpectralEstimator(double min_nm, double max_nm, double bin_nm
 double weightingIntegral(Weighting q, const Spectrum& s, double min_nm, double max_nm) {
     // As weightedTotals weighs samples: the tables on the 1 nm grid from min_nm, the photon
     // count (linear in lambda) exactly, PPF cut at 400 and 700 nm.
-    const auto onGrid = [&](const std::function<double(double)>& w, double lo, double hi) {
+    const auto onGrid = [&](const auto& w, double lo, double hi) {
         return integrateProductOnGrid(w, s, min_nm, std::max(lo, min_nm), std::min(hi, max_nm));
     };
-    const auto photons = [](double l) { return 1e6 * photonsPerJoule_mol_J(l); };
+    const std::function<double(double)> photons_umol_per_J = [](double l) {
+        return 1e6 * photonsPerJoule_mol_J(l);
+    };
     switch (q) {
-        case Weighting::Scotopic: {
-            const Spectrum& v = scotopicEfficiency();
-            return kScotopicEfficacyMax_lm_W *
-                   onGrid([&v](double l) { return v(l); }, min_nm, max_nm);
-        }
+        case Weighting::Scotopic:
+            return kScotopicEfficacyMax_lm_W * onGrid(scotopicEfficiency(), min_nm, max_nm);
         case Weighting::Photons:
-            return onGrid(photons, min_nm, max_nm);
+            return onGrid(photons_umol_per_J, min_nm, max_nm);
         case Weighting::Ppf:
-            return onGrid(photons, kPhotosyntheticMin_nm, kPhotosyntheticMax_nm);
-        default: {
-            const Spectrum& a = alphaOpicActionSpectrum(
-                static_cast<AlphaOpic>(static_cast<int>(q) - static_cast<int>(Weighting::SCone)));
-            return onGrid([&a](double l) { return a(l); }, min_nm, max_nm);
-        }
+            return onGrid(photons_umol_per_J, kPhotosyntheticMin_nm, kPhotosyntheticMax_nm);
+        default:
+            return onGrid(alphaOpicActionSpectrum(static_cast<AlphaOpic>(
+                              static_cast<int>(q) - static_cast<int>(Weighting::SCone))),
+                          min_nm, max_nm);
     }
 }
 

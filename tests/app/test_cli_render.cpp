@@ -638,18 +638,12 @@ TEST_CASE("render bad input: the camera's field of view and frame are named at t
     expectBadInput(dir, "render tiny.json --quiet", {"camera.to", "same point"});
 }
 
-TEST_CASE("render bad input: -o for a scene without a camera", "[io]") {
+TEST_CASE("render bad input: -o without a camera, and neither camera nor sensors", "[io]") {
     TempDir dir;
     json scene = tinyScene();
     scene.erase("camera");
     writeScene(dir, scene, "tiny.json");
     expectBadInput(dir, "render tiny.json -o x.exr --quiet", {"-o", "no camera"});
-}
-
-TEST_CASE("render bad input: neither camera nor sensors", "[io]") {
-    TempDir dir;
-    json scene = tinyScene();
-    scene.erase("camera");
     scene.erase("sensors");
     writeScene(dir, scene, "tiny.json");
     expectBadInput(dir, "render tiny.json --quiet", {"tiny.json"});
