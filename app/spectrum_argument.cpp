@@ -1,9 +1,12 @@
 #include "app/spectrum_argument.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "spectral/csv_spectrum.h"
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 #include "spectral/named_spectra.h"
 
 namespace candela {
@@ -17,11 +20,27 @@ bool looksLikePath(const std::string& spec) {
     return spec.find('/') != std::string::npos || ends(".csv") || ends(".txt") || ends(".spd");
 }
 
+// The whole of `spec` read as a number (a constant spectrum, as in a scene file), if it is one.
+bool parseWholeNumber(const std::string& spec, double* value) {
+    if (spec.empty()) return false;
+    char* end = nullptr;
+    *value = std::strtod(spec.c_str(), &end);
+    return end == spec.c_str() + spec.size();
+}
+
 }  // namespace
 
 Spectrum spectrumFromArgument(const std::string& spec) {
-    if (std::filesystem::is_regular_file(spec)) return spectrumFromCsvFile(spec, true);
-    if (looksLikePath(spec)) throw InputError(spec + ": no such spectrum file");
+    if (std::filesystem::is_regular_file(spec) || std::filesystem::is_directory(spec) ||
+        looksLikePath(spec))
+        return spectrumFromCsvFile(spec, true);  // which says what is wrong with a bad path
+    double value = 0;
+    if (parseWholeNumber(spec, &value)) {
+        if (!std::isfinite(value) || !(value > 0))
+            throw InputError("spectrum '" + spec +
+                             "': a constant spectrum must be a positive finite number");
+        return Spectrum::constant(value);
+    }
     return namedSpectrum(spec);
 }
 

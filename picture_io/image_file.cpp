@@ -1,14 +1,13 @@
 #include "picture_io/image_file.h"
 
-#include <filesystem>
-
 #include "picture_io/oiio_module.h"
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 
 namespace candela {
 
 ImageFile readImageFile(const std::string& path) {
-    if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such image file");
+    requireInputFile(path, "image file");
     ImageFile img;
     const std::string error = oiioModule().read_image(path, nullptr, &img);
     if (!error.empty()) throw InputError(error);

@@ -20,7 +20,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -29,6 +28,7 @@
 #include "picture_io/image_primaries.h"
 #include "spectral/constants.h"
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 
 namespace candela {
 namespace {
@@ -401,9 +401,7 @@ bool emissiveUnitsScale(const std::string& units_text, double& to_W_m2_sr_nm) {
 }
 
 SpectralImage readSpectralExr(const std::string& path, const SpectralExrReadOptions& options) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) throw InputError(path + ": no such file");
+    requireInputFile(path, "file");
     bool tiled = false, deep = false, multipart = false;
     if (!Imf::isOpenExrFile(path.c_str(), tiled, deep, multipart))
         throw InputError(path + ": not an OpenEXR file");
@@ -559,8 +557,7 @@ const ImagePlane* ExrPlanes::find(const std::string& name) const {
 }
 
 ExrPlanes readExrPlanes(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such file");
+    requireInputFile(path, "file");
     if (!Imf::isOpenExrFile(path.c_str())) throw InputError(path + ": not an OpenEXR file");
     try {
         Imf::InputFile file(path.c_str());

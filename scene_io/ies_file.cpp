@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 
 namespace candela {
 namespace {
@@ -240,6 +241,7 @@ IesFile parseIesText(const std::string& text, const std::string& source) {
 }
 
 IesFile readIesFile(const std::string& path) {
+    requireInputFile(path, "IES file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open IES file");
     std::ostringstream ss;

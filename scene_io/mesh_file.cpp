@@ -8,17 +8,18 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <algorithm>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 
 namespace candela {
 namespace {
@@ -286,6 +287,7 @@ void checkPlyHeader(const std::string& path) {
 }  // namespace
 
 MeshFile readMeshFile(const std::string& path, const MeshTransform& transform) {
+    requireInputFile(path, "mesh file");
     {
         std::ifstream probe(path, std::ios::binary);
         if (!probe) throw InputError(path + ": cannot open mesh file");

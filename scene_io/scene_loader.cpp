@@ -18,6 +18,7 @@
 #include "scene_io/scene_materials.h"
 #include "scene_io/scene_meshes.h"
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 #include "transport/ies_distribution.h"
 #include "transport/intensity_distribution.h"
 
@@ -636,6 +637,7 @@ LoadedScene loadScene(const std::string& path, const LoadOptions& options) {
         const std::string dir = std::filesystem::path(path).parent_path().string();
         return loadSceneFromDocument(imported.document(), dir.empty() ? "." : dir, options);
     }
+    requireInputFile(path, "scene file");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open scene file");
     std::stringstream text;

@@ -5,10 +5,12 @@
 
 #include "spectral/csv_table.h"
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 
 namespace candela {
 
 Spectrum spectrumFromCsvFile(const std::string& path, bool reject_negative) {
+    requireInputFile(path, "spectrum file");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open spectrum file");
     std::stringstream text;

@@ -46,6 +46,16 @@ bool parseNumber(std::string_view s, double& out) {
     return end == tmp.c_str() + tmp.size();
 }
 
+// Whether a field starts as a number does ("400", "-1.5", ".5", "400;1"), so a first line made of
+// such fields is data, bad or not, and never taken for a header of column names.
+bool startsLikeNumber(std::string_view s) {
+    auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+    size_t i = 0;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (i < s.size() && s[i] == '.') ++i;
+    return i < s.size() && digit(s[i]);
+}
+
 }  // namespace
 
 size_t CsvTable::column(std::string_view name, const std::string& source) const {
@@ -73,15 +83,21 @@ CsvTable parseCsv(std::string_view text, const std::string& source) {
         bool numeric = true;
         for (size_t i = 0; i < fields.size(); ++i)
             numeric = numeric && parseNumber(fields[i], values[i]);
+        bool any_starts_numeric = false;
+        for (auto f : fields) any_starts_numeric = any_starts_numeric || startsLikeNumber(f);
         if (first_content) {
             first_content = false;
-            if (!numeric) {  // header row
+            if (!numeric && !any_starts_numeric) {  // header row: names, no number in sight
                 for (auto f : fields) table.column_names.emplace_back(f);
                 table.columns.resize(fields.size());
                 continue;
             }
             table.columns.resize(fields.size());
         }
+        if (!numeric && line.find(';') != std::string_view::npos)
+            throw InputError(source + ":" + std::to_string(line_no) + ": not a number in '" +
+                             std::string(line) +
+                             "' (columns are separated by commas or spaces, not semicolons)");
         if (fields.size() != table.columns.size())
             throw InputError(source + ":" + std::to_string(line_no) + ": expected " +
                              std::to_string(table.columns.size()) + " fields, found " +

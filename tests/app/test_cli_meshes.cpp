@@ -80,7 +80,7 @@ TEST_CASE("render bad mesh input: exit 2, file, key and line, nothing written", 
     SECTION("missing mesh file") {
         TempDir dir;
         writeMeshScene(dir, json::array({mesh({{"file", "gone.ply"}, {"material", "grey"}})}));
-        expectBad(dir, {"scene.json:", "shapes[0].file", "gone.ply", "cannot open"});
+        expectBad(dir, {"scene.json:", "shapes[0].file", "gone.ply", "no such mesh file"});
     }
     SECTION("truncated binary PLY") {
         TempDir dir;

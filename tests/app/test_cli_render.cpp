@@ -757,3 +757,32 @@ TEST_CASE("candela --version prints the version and exits 0", "[io]") {
     // A command is still required without it.
     CHECK(cli("", dir).exit_code == 2);
 }
+
+TEST_CASE("a folder given where a file is read is named as a folder not as missing or bad JSON",
+          "[io]") {
+    // render and measure once reported a folder as "JSON syntax error: unexpected end of file",
+    // convert as "no such file".
+    TempDir dir;
+    fs::create_directories(dir.work / "scene.json");
+    fs::create_directories(dir.work / "in.exr");
+    for (const std::string& command :
+         {std::string("render scene.json --quiet"), std::string("measure scene.json"),
+          std::string("convert in.exr --to luminance -o out.exr"),
+          std::string("spectrum in.exr")}) {
+        INFO(command);
+        const Run r = cli(command, dir);
+        INFO(r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(lineCount(r.err) == 1);
+        CHECK_THAT(r.err, Contains("is a folder, not a"));
+    }
+    // A mesh named in a scene: the key, its line and the folder.
+    fs::create_directories(dir.work / "room.obj");
+    json scene = tinyScene();
+    scene["shapes"].push_back({{"type", "mesh"}, {"file", "room.obj"}, {"material", "grey"}});
+    writeScene(dir, scene, "mesh.json");
+    const Run r = cli("render mesh.json --quiet", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("room.obj: is a folder, not a mesh file") && Contains("file"));
+}

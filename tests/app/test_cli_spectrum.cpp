@@ -348,3 +348,29 @@ TEST_CASE("candela spectrum text output has the section 6 lines with their units
                           Contains("umol/J") && Contains("umol/s/lm"));
     CHECK_THAT(r.out, Contains("mel 1.3262"));
 }
+
+TEST_CASE("candela spectrum takes a number as a constant spectrum as a scene does", "[io]") {
+    // A constant has E's shape: K = K_m sum V / sum 1 over 360-830 nm, the CIE 15:2004 section
+    // 7.1 summation at 5 nm from the CIE's V table, whatever the constant; and E's chromaticity,
+    // x = y = 1/3 (the three colour matching functions have equal areas), to within the rounding
+    // of the tables.
+    const Tabulated y = column("cie1931-2deg-xyz.csv", "y");
+    const double expected = kKm * cieSum([&](double l) { return y(l); }, 360, 830, 5) /
+                            cieSum([](double) { return 1.0; }, 360, 830, 5);
+    CHECK(expected == Approx(155.28).margin(0.005));
+    TempDir dir;
+    for (const char* number : {"1", "2.5", "1e3"}) {
+        INFO(number);
+        const nlohmann::json j = spectrumJson(number, dir);
+        CHECK(j["luminous_efficacy_lm_W"].get<double>() == Approx(expected).epsilon(1e-6));
+        CHECK(j["xy"][0].get<double>() == Approx(1.0 / 3).margin(5e-5));
+        CHECK(j["xy"][1].get<double>() == Approx(1.0 / 3).margin(5e-5));
+    }
+    for (const char* bad : {"0", "-1", "nan", "inf"}) {
+        INFO(bad);
+        const Run r = cli(std::string("spectrum -- ") + bad, dir);
+        CHECK(r.exit_code == 2);
+        CHECK(lineCount(r.err) == 1);
+        CHECK_THAT(r.err, Contains("positive finite number"));
+    }
+}

@@ -143,7 +143,7 @@ TEST_CASE("bad IES input is an InputError naming the file and the problem", "[io
         const char* problem;
     };
     const Case cases[] = {
-        {"no_such_file.ies", "cannot open"},
+        {"no_such_file.ies", "no such IES file"},
         {"bad_truncated.ies", "truncated numeric block"},
         {"bad_truncated_header.ies", "expected 13 values"},
         {"bad_wrong_count.ies", "wrong count of values"},
@@ -235,7 +235,7 @@ TEST_CASE("bad IES distributions in a scene name lights[i].distribution", "[io]"
     };
     fails(
         R"({"type": "point", "position": [0, 0, 0], "spectrum": "A", "distribution": {"ies": "missing.ies"}})",
-        "lights[0].distribution.ies", "missing.ies: cannot open");
+        "lights[0].distribution.ies", "missing.ies: no such IES file");
     fails(
         R"({"type": "point", "position": [0, 0, 0], "spectrum": "A", "distribution": {"ies": "bad_tilt_include.ies"}})",
         "lights[0].distribution.ies", "TILT=INCLUDE");

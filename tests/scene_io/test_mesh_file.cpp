@@ -90,7 +90,7 @@ TEST_CASE("OBJ transform: scale, then rotate x, y, z (degrees), then translate",
 TEST_CASE("Bad OBJ files throw InputError naming the file and the problem", "[io]") {
     using candela::test::requireInputError;
     requireInputError([] { loadObj(data("does_not_exist.obj")); }, "does_not_exist.obj");
-    requireInputError([] { loadObj(data("does_not_exist.obj")); }, "cannot open");
+    requireInputError([] { loadObj(data("does_not_exist.obj")); }, "no such mesh file");
     requireInputError([] { loadObj(data("bad_index.obj")); }, "bad_index.obj: ");
     requireInputError([] { loadObj(data("bad_index.obj")); }, "bad_index.obj: ");
     requireInputError([] { loadObj(data("bad_index.obj")); }, "out of range");

@@ -158,7 +158,7 @@ TEST_CASE("a transform applies to file meshes too", "[io]") {
 
 TEST_CASE("malformed or missing mesh files: InputError naming the file", "[io]") {
     requireInputError([] { readMeshFile(data("no_such_mesh.ply")); },
-                      "no_such_mesh.ply: cannot open");
+                      "no_such_mesh.ply: no such mesh file");
     requireInputError([] { readMeshFile(data("truncated_binary.ply")); }, "truncated_binary.ply: ");
     requireInputError([] { readMeshFile(data("wrong_count.ply")); }, "wrong_count.ply: ");
     requireInputError([] { readMeshFile(data("not_an_image.png")); }, "not_an_image.png: ");

@@ -47,3 +47,19 @@ TEST_CASE("an unknown spectrum name is rejected, listing the known ones", "[io]"
                       Contains("unknown spectrum name 'nonsense'") && Contains("D65"));
     CHECK_THROWS_WITH(namedSpectrum("F13"), Contains("unknown spectrum name 'F13'"));
 }
+
+TEST_CASE("a first CSV line that starts with a number is data and never a header", "[io]") {
+    // "400;1" once passed for a header of one column, and the error came a line later as
+    // "expected 1 fields, found 2".
+    CHECK_THROWS_WITH(
+        parseCsv("400;1\n500;2\n", "semi.csv"),
+        Contains("semi.csv:1") && Contains("not a number in '400;1'") && Contains("semicolons"));
+    CHECK_THROWS_WITH(parseCsv("400, x\n500, 2\n", "half.csv"),
+                      Contains("half.csv:1") && Contains("not a number in '400, x'"));
+    CHECK_THROWS_WITH(parseCsv("-.5 a\n", "neg.csv"), Contains("neg.csv:1"));
+    // Names are a header, whatever follows.
+    const CsvTable named = parseCsv("wavelength_nm, value\n400, 1\n500, 2\n", "named.csv");
+    REQUIRE(named.column_names.size() == 2);
+    CHECK(named.column_names[1] == "value");
+    CHECK(named.columns[1] == std::vector<double>{1, 2});
+}

@@ -1,0 +1,19 @@
+#include "spectral/input_file.h"
+
+#include <filesystem>
+
+#include "spectral/error.h"
+
+namespace candela {
+
+void requireInputFile(const std::string& path, const std::string& kind) {
+    std::error_code ec;
+    const std::filesystem::file_status st = std::filesystem::status(path, ec);
+    if (std::filesystem::is_regular_file(st)) return;
+    if (std::filesystem::is_directory(st)) throw InputError(path + ": is a folder, not a " + kind);
+    if (std::filesystem::exists(st))
+        throw InputError(path + ": is not a regular file, so not a " + kind);
+    throw InputError(path + ": no such " + kind);
+}
+
+}  // namespace candela
