@@ -62,14 +62,15 @@ std::vector<OutputTarget> outputTargets(const LoadedScene& s, bool exr_from_opti
     if (!checkpoint.empty()) t.push_back({checkpoint, "--checkpoint"});
     const OutputSpec& o = s.outputs;
     if (s.camera) {
-        if (!o.exr.empty()) t.push_back({o.exr, exr_from_option ? "-o" : o.exr_at});
-        if (!o.png.empty()) t.push_back({o.png, o.png_at});
-        if (!o.falsecolor.empty()) t.push_back({o.falsecolor, o.falsecolor_at});
+        if (!o.exr.empty()) t.push_back({o.exr, exr_from_option ? "-o" : o.exr_at, ".exr"});
+        if (!o.png.empty()) t.push_back({o.png, o.png_at, ".png"});
+        if (!o.falsecolor.empty()) t.push_back({o.falsecolor, o.falsecolor_at, ".png"});
     }
     if (!s.sensors.empty() && !o.sensors.empty()) t.push_back({o.sensors, o.sensors_at});
     for (size_t i = 0; i < s.sensors.size(); ++i)
         if (!s.sensors[i].luxmap.empty())
-            t.push_back({s.sensors[i].luxmap, i < o.luxmap_at.size() ? o.luxmap_at[i] : ""});
+            t.push_back(
+                {s.sensors[i].luxmap, i < o.luxmap_at.size() ? o.luxmap_at[i] : "", ".png"});
     return t;
 }
 

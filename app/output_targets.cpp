@@ -1,16 +1,33 @@
 #include "app/output_targets.h"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <utility>
 
 #include "spectral/error.h"
 
 namespace candela {
+namespace {
+
+bool endsWithNoCase(const std::string& s, const std::string& end) {
+    return s.size() >= end.size() &&
+           std::equal(end.begin(), end.end(), s.end() - static_cast<std::ptrdiff_t>(end.size()),
+                      [](char a, char b) {
+                          return std::tolower(static_cast<unsigned char>(a)) ==
+                                 std::tolower(static_cast<unsigned char>(b));
+                      });
+}
+
+}  // namespace
 
 void checkOutputTargets(const std::vector<OutputTarget>& targets) {
     namespace fs = std::filesystem;
     std::vector<std::pair<fs::path, const OutputTarget*>> seen;
     for (const OutputTarget& t : targets) {
+        if (!t.extension.empty() && !endsWithNoCase(t.path, t.extension))
+            throw InputError(t.where + ": " + t.path + " must end in " + t.extension +
+                             " (the file is written in that format)");
         const fs::path file = fs::absolute(t.path);
         if (!fs::is_directory(file.parent_path()))
             throw InputError(t.where + ": output folder " + file.parent_path().string() +

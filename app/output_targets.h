@@ -1,6 +1,7 @@
 // The files a command will write, checked before its work starts (SPEC.md section 2: bad
 // outputs are bad input, exit 2): a folder that does not exist, a path that is a folder, two
-// targets naming one file (the second would overwrite the first).
+// targets naming one file (the second would overwrite the first), a picture named for another
+// format (an EXR written to "out.png" would be an EXR that every viewer refuses as a PNG).
 #pragma once
 
 #include <string>
@@ -11,6 +12,8 @@ namespace candela {
 // A file to write and where it was named ("scene.json:12: outputs.png", "-o", "--checkpoint").
 struct OutputTarget {
     std::string path, where;
+    // The file name's required ending, compared without case (".exr", ".png"), or empty for any.
+    std::string extension = {};
 };
 
 // InputError naming the target's `where` for the first problem found.

@@ -713,27 +713,68 @@ TEST_CASE("render refuses two outputs naming one file: exit 2 naming both keys, 
         for (const char* p : parts) CHECK_THAT(r.err, Contains(p));
         CHECK(listing(dir.work) == start);
     };
-    // The EXR and the PNG (the PNG would have replaced the EXR, exit 0).
-    scene["outputs"]["png"] = scene["outputs"]["exr"];
-    refused("render tiny.json --quiet", {"outputs.png", "outputs.exr"});
+    // The picture and the false-colour map (the second would have replaced the first, exit 0).
+    scene["outputs"]["falsecolor"] = scene["outputs"]["png"] = "tiny.png";
+    refused("render tiny.json --quiet", {"outputs.falsecolor", "outputs.png"});
     // The same file spelled two ways.
-    scene["outputs"]["png"] = "./" + scene["outputs"]["exr"].get<std::string>();
-    refused("render tiny.json --quiet", {"outputs.png", "outputs.exr"});
-    // -o onto the PNG.
-    scene["outputs"]["png"] = "tiny.png";
-    refused("render tiny.json -o tiny.png --quiet", {"outputs.png", "-o"});
-    // A grid sensor's lux map onto the EXR (the EXR used to end up holding the PNG, exit 0).
-    scene["sensors"][0]["luxmap"] = "tiny.exr";
-    refused("render tiny.json --quiet", {"sensors[0].luxmap", "outputs.exr"});
+    scene["outputs"]["falsecolor"] = "./tiny.png";
+    refused("render tiny.json --quiet", {"outputs.falsecolor", "outputs.png"});
+    scene["outputs"].erase("falsecolor");
+    // A grid sensor's lux map onto the picture (the picture used to end up a lux map, exit 0).
+    scene["sensors"][0]["luxmap"] = "tiny.png";
+    refused("render tiny.json --quiet", {"sensors[0].luxmap", "outputs.png"});
     scene["sensors"][0].erase("luxmap");
     // The checkpoint and the EXR (the EXR, written last, replaced the checkpoint).
     refused("render tiny.json --checkpoint tiny.exr --quiet", {"outputs.exr", "--checkpoint"});
     // A directory as an output.
-    scene["outputs"]["png"] = ".";
+    fs::create_directories(dir.work / "pics.png");
+    scene["outputs"]["png"] = "pics.png";
     writeScene(dir, scene, "tiny.json");
     const Run r = cli("render tiny.json --quiet", dir);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("outputs.png") && Contains("is a folder"));
+}
+
+TEST_CASE("render refuses a picture named for another format: exit 2 naming the key", "[io]") {
+    // An EXR written to out.png (or a PNG to out.exr) was written as asked, a file that every
+    // viewer then refuses; the EXR named like the PNG used to replace it.
+    TempDir dir;
+    struct Case {
+        const char* key;
+        const char* name;
+        const char* where;
+        const char* ending;
+    };
+    for (const Case& c : {Case{"exr", "tiny.png", "outputs.exr", ".exr"},
+                          Case{"png", "tiny.exr", "outputs.png", ".png"},
+                          Case{"png", "tiny.jpg", "outputs.png", ".png"},
+                          Case{"falsecolor", "tiny.falsecolor", "outputs.falsecolor", ".png"}}) {
+        INFO(c.key << " = " << c.name);
+        json scene = tinyScene();
+        scene["outputs"][c.key] = c.name;
+        writeScene(dir, scene, "tiny.json");
+        const std::set<std::string> start = listing(dir.work);
+        const Run r = cli("render tiny.json --quiet", dir);
+        INFO(r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(lineCount(r.err) == 1);
+        CHECK_THAT(r.err, Contains(c.where) && Contains("tiny.json:") &&
+                              Contains(std::string("must end in ") + c.ending));
+        CHECK(listing(dir.work) == start);
+    }
+    json scene = tinyScene();
+    scene["sensors"][0]["luxmap"] = "floor.exr";
+    writeScene(dir, scene, "tiny.json");
+    Run r = cli("render tiny.json --quiet", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("sensors[0].luxmap") && Contains("must end in .png"));
+    writeScene(dir, tinyScene(), "tiny.json");
+    r = cli("render tiny.json -o tiny.png --quiet", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("-o: tiny.png must end in .exr"));
+    // The ending is compared without case.
+    r = cli("render tiny.json -o TINY.EXR --quiet", dir);
+    CHECK(r.exit_code == 0);
 }
 
 TEST_CASE("render.light_sampling names the strategy in the EXR header", "[io]") {
