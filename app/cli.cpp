@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -26,6 +27,7 @@ std::function<std::string(const std::string&)> numberCheck(double bound, bool st
         const double v = std::strtod(text.c_str(), &end);
         if (text.empty() || end != text.c_str() + text.size())
             return "'" + text + "' is not a number";
+        if (!std::isfinite(v)) return "must be a finite number, got " + text;
         if (strict ? !(v > bound) : !(v >= bound)) {
             std::ostringstream m;
             m << "must be " << (strict ? "> " : ">= ") << bound << ", got " << text;
@@ -83,6 +85,19 @@ int runCandela(int argc, char** argv) {
         app.get_subcommand(name)->add_flag(
             "--strict", pbrt_strict,
             "pbrt-v4 scenes: unsupported statements and parameters are errors (exit 2)");
+
+    // An empty value is never a valid one (`--report ""` wrote no report and exited 0,
+    // `--ocio-config ""` fell back to the default config): refused for every option that takes
+    // a value, flags aside.
+    for (CLI::App* sub : app.get_subcommands({}))
+        for (CLI::Option* option : sub->get_options())
+            if (option->get_expected_min() > 0 && !option->get_positional())
+                option->check(
+                    [](const std::string& text) {
+                        return text.empty() ? std::string("an empty value is not allowed")
+                                            : std::string();
+                    },
+                    "", "nonempty");
 
     try {
         app.parse(argc, argv);

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/output_targets.h"
 #include "picture_io/atomic_file.h"
 #include "scene_io/pbrt_scene.h"
 #include "scene_io/scene_loader.h"
@@ -58,11 +59,12 @@ struct ImportCommand {
 int runImport(const ImportCommand& cmd) {
     if (!isPbrtScenePath(cmd.scene))
         throw InputError(cmd.scene + ": import reads pbrt-v4 scene files (.pbrt)");
+    // A scene file is read as pbrt-v4 text or JSON by its name, so the output must be named
+    // .json; which also keeps it off the pbrt files, meshes and textures it refers to.
+    checkOutputTargets({{cmd.output, "-o", ".json"}});
     const fs::path out_path(cmd.output);
     std::string out_dir = out_path.parent_path().string();
     if (out_dir.empty()) out_dir = ".";
-    if (!fs::is_directory(out_dir))
-        throw InputError(cmd.output + ": the output folder does not exist");
     PbrtImportOptions options;
     options.strict = cmd.strict;
     options.paths_relative_to = out_dir;

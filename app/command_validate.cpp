@@ -49,8 +49,8 @@ CommandRunner registerValidateCommand(CLI::App& app) {
         "colorimetry) against their independent expected values");
     sub->add_option("--report", cmd->report, "Write DIR/report.json and DIR/report.html");
     sub->add_flag("--quick", cmd->quick, "Only the quick cases (under a minute on two cores)");
-    sub->add_option("--threads", cmd->threads, "Worker threads (default: all cores)")
-        ->check(integerIn(1, kMaxThreads));
+    sub->add_option("--threads", cmd->threads, "Worker threads (default 0: all cores, as render)")
+        ->check(integerIn(0, kMaxThreads));
     return [cmd]() {
         const std::filesystem::path dir(cmd->report);
         bool created = false;

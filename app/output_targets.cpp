@@ -25,6 +25,7 @@ void checkOutputTargets(const std::vector<OutputTarget>& targets) {
     namespace fs = std::filesystem;
     std::vector<std::pair<fs::path, const OutputTarget*>> seen;
     for (const OutputTarget& t : targets) {
+        if (t.path.empty()) throw InputError(t.where + ": no file name given");
         if (!t.extension.empty() && !endsWithNoCase(t.path, t.extension))
             throw InputError(t.where + ": " + t.path + " must end in " + t.extension +
                              " (the file is written in that format)");
@@ -33,6 +34,11 @@ void checkOutputTargets(const std::vector<OutputTarget>& targets) {
             throw InputError(t.where + ": output folder " + file.parent_path().string() +
                              " does not exist (" + t.path + ")");
         if (fs::is_directory(file)) throw InputError(t.where + ": " + t.path + " is a folder");
+        // A device or a pipe would be replaced by the finished file (written beside it, then
+        // renamed over it), not written to.
+        if (fs::exists(file) && !fs::is_regular_file(file))
+            throw InputError(t.where + ": " + t.path +
+                             " is not a regular file (a device or a pipe would be replaced)");
         const fs::path same = fs::weakly_canonical(file);
         for (const auto& [other, first] : seen)
             if (other == same)

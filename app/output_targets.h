@@ -1,5 +1,6 @@
 // The files a command will write, checked before its work starts (SPEC.md section 2: bad
-// outputs are bad input, exit 2): a folder that does not exist, a path that is a folder, two
+// outputs are bad input, exit 2): no name, a folder that does not exist, a path that is a folder
+// or a device (it would be replaced, not written to), two
 // targets naming one file (the second would overwrite the first), a picture named for another
 // format (an EXR written to "out.png" would be an EXR that every viewer refuses as a PNG).
 #pragma once

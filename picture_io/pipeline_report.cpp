@@ -82,6 +82,14 @@ bool preparePipelineReportFolder(const fs::path& dir) {
             throw InputError("--report " + dir.string() + ": cannot create the folder (" +
                              ec.message() + ")");
     }
+    // The two files are renamed into place at the end: a folder (or a device) of either name
+    // would fail there, after the work, with the other file written.
+    for (const char* name : {"report.json", "report.html"}) {
+        const fs::path file = dir / name;
+        if (fs::exists(file, ec) && !fs::is_regular_file(file, ec))
+            throw InputError("--report " + dir.string() + ": " + file.string() +
+                             " exists and is not a regular file");
+    }
     // Prove it writable now, before any work, with a temporary that is removed again.
     const fs::path probe = dir / (".candela-report-probe." + std::to_string(::getpid()));
     {

@@ -1,6 +1,7 @@
 #include "scene_io/json_document.h"
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 
 #include "spectral/error.h"
@@ -54,18 +55,37 @@ class JsonParser {
         return r;
     }
 
+    // Deeper nesting is refused: the parser recurses once per level, and some 20 000 levels
+    // overflowed the stack (a crash instead of exit 2). A scene nests about 6 deep.
+    static constexpr int kMaxDepth = 512;
+
     nlohmann::json value(const std::string& pointer) {
         skipSpace();
         doc_.lines_[pointer] = line_;
         const char c = peek();
-        if (c == '{') return object(pointer);
-        if (c == '[') return array(pointer);
+        if ((c == '{' || c == '[') && ++depth_ > kMaxDepth)
+            fail("arrays and objects nested deeper than " + std::to_string(kMaxDepth) + " levels");
+        if (c == '{') {
+            nlohmann::json v = object(pointer);
+            --depth_;
+            return v;
+        }
+        if (c == '[') {
+            nlohmann::json v = array(pointer);
+            --depth_;
+            return v;
+        }
         if (c == '"') return string();
         if (c == 't') return literal("true", true);
         if (c == 'f') return literal("false", false);
         if (c == 'n') return literal("null", nullptr);
         if (c == '-' || std::isdigit(static_cast<unsigned char>(c))) return number();
-        if (c == '\0') fail("unexpected end of file");
+        if (pos_ >= s_.size()) fail("unexpected end of file");
+        if (!std::isprint(static_cast<unsigned char>(c))) {
+            char code[8];
+            std::snprintf(code, sizeof code, "0x%02X", static_cast<unsigned char>(c));
+            fail(std::string("unexpected byte ") + code + " (not JSON text)");
+        }
         fail(std::string("unexpected character '") + c + "'");
     }
 
@@ -217,6 +237,7 @@ class JsonParser {
     JsonDocument& doc_;
     size_t pos_ = 0;
     int line_ = 1;
+    int depth_ = 0;  // arrays and objects open around pos_
 };
 
 JsonDocument JsonDocument::parse(const std::string& text, const std::string& source) {

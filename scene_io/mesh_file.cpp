@@ -225,16 +225,94 @@ void gltfEmissiveStrength(const std::string& path, bool binary, std::vector<File
 // lines as vertices), and loops forever on an element declared without properties. Check the
 // header - it ends in end_header, every element with items has properties, the vertices have
 // x, y and z - and, for ASCII files, its counts against the lines that follow it.
+// Bytes of a PLY scalar type, 0 for an unknown one.
+int plyTypeSize(const std::string& type) {
+    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+    if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+        type == "float32")
+        return 4;
+    if (type == "double" || type == "float64") return 8;
+    return 0;
+}
+
+// Walks a binary PLY body by its header's layout, reading only the lists' lengths, so that a
+// length or a count the file cannot hold is refused here: Assimp believed a face list of 2^31
+// entries and took 17 GB and a minute to find the file corrupt.
+template <class Elements, class Fail>
+void checkPlyBinaryData(std::ifstream& in, const Elements& elements, bool big_endian,
+                        const Fail& malformed) {
+    const std::streamoff start = in.tellg();
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    if (start < 0 || size < start) malformed("cannot find the end of its header");
+    const uint64_t body = static_cast<uint64_t>(size - start);
+    in.seekg(start);
+    in.clear();
+    uint64_t at = 0;        // bytes of the body accounted for
+    uint64_t streamed = 0;  // bytes of the body read or skipped from `in`
+    for (const auto& e : elements) {
+        bool has_list = false;
+        uint64_t fixed = 0;
+        for (const auto& p : e.layout) {
+            has_list = has_list || p.count_size > 0;
+            fixed += static_cast<uint64_t>(p.count_size > 0 ? p.count_size : p.size);
+        }
+        const auto too_short = [&] {
+            malformed("its binary data ends before the " + std::to_string(e.count) + " '" + e.name +
+                      "' items of the header (" + std::to_string(body) + " bytes)");
+        };
+        // Even with empty lists the items need `fixed` bytes each.
+        if (fixed > 0 && static_cast<uint64_t>(e.count) > (body - at) / fixed) too_short();
+        if (!has_list) {
+            at += static_cast<uint64_t>(e.count) * fixed;
+            continue;
+        }
+        for (long item = 0; item < e.count; ++item) {
+            for (const auto& p : e.layout) {
+                if (p.count_size == 0) {
+                    at += static_cast<uint64_t>(p.size);
+                    continue;
+                }
+                unsigned char b[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+                if (at + static_cast<uint64_t>(p.count_size) > body) too_short();
+                // Forward through the buffer to the length (a seek per item would be a system
+                // call per item).
+                if (at > streamed) in.ignore(static_cast<std::streamsize>(at - streamed));
+                if (!in.read(reinterpret_cast<char*>(b), p.count_size)) too_short();
+                streamed = at + static_cast<uint64_t>(p.count_size);
+                at += static_cast<uint64_t>(p.count_size);
+                uint64_t n = 0;
+                for (int k = 0; k < p.count_size; ++k)
+                    n |= static_cast<uint64_t>(b[big_endian ? p.count_size - 1 - k : k]) << (8 * k);
+                // A signed length type read as unsigned: a negative length is huge, refused too.
+                if (n > (body - at) / static_cast<uint64_t>(p.size))
+                    malformed("item " + std::to_string(item) + " of '" + e.name +
+                              "' has a list of " + std::to_string(n) +
+                              " entries, more than the file holds");
+                at += n * static_cast<uint64_t>(p.size);
+            }
+            if (at > body) too_short();
+        }
+    }
+}
+
 void checkPlyHeader(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::string line;
     long expected = 0;
     bool ascii = false, ended = false;
+    struct Property {
+        int size = 0;        // bytes of the value (of each entry, for a list)
+        int count_size = 0;  // bytes of a list's length, 0 for a scalar
+    };
     struct Element {
         std::string name;
         long count = 0;
         std::vector<std::string> properties;
+        std::vector<Property> layout;
     };
+    bool big_endian = false;
     std::vector<Element> elements;
     auto malformed = [&](const std::string& why) {
         throw InputError(path + ": malformed PLY: " + why);
@@ -247,6 +325,7 @@ void checkPlyHeader(const std::string& path) {
         if (word == "format") {
             s >> word;
             ascii = word == "ascii";
+            big_endian = word == "binary_big_endian";
         } else if (word == "element") {
             Element e;
             if (!(s >> e.name >> e.count) || e.count < 0)
@@ -257,9 +336,19 @@ void checkPlyHeader(const std::string& path) {
             if (elements.empty()) malformed("a property before any element");
             std::string type, name;
             s >> type;
-            if (type == "list") s >> type >> type;
+            Property layout;
+            if (type == "list") {
+                s >> type;
+                layout.count_size = plyTypeSize(type);
+                if (layout.count_size == 0)
+                    malformed("header line '" + line + "' has an unknown list length type");
+                s >> type;
+            }
+            layout.size = plyTypeSize(type);
             if (!(s >> name)) malformed("header line '" + line + "' names no property");
+            if (layout.size == 0) malformed("header line '" + line + "' has an unknown type");
             elements.back().properties.push_back(name);
+            elements.back().layout.push_back(layout);
         } else if (word == "end_header") {
             ended = true;
             break;
@@ -275,7 +364,10 @@ void checkPlyHeader(const std::string& path) {
                 if (std::find(e.properties.begin(), e.properties.end(), axis) == e.properties.end())
                     malformed(std::string("the vertices have no '") + axis + "' property");
     }
-    if (!ascii) return;
+    if (!ascii) {
+        checkPlyBinaryData(in, elements, big_endian, malformed);
+        return;
+    }
     long lines = 0;
     while (std::getline(in, line))
         if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;

@@ -81,6 +81,10 @@ class Parser {
     void parseFile(const std::string& path, const std::string& main_dir, const PbrtLocation* from) {
         const std::string key = fs::weakly_canonical(fs::path(path)).string();
         if (active_.count(key)) fail(from, "Include cycle: \"" + path + "\" includes itself");
+        // Each level is a recursion (some 6 000 overflowed the stack); real scenes nest 2 or 3.
+        if (active_.size() >= kMaxIncludeDepth)
+            fail(from, "Include nested deeper than " + std::to_string(kMaxIncludeDepth) +
+                           " files (\"" + path + "\")");
         std::ifstream in(path, std::ios::binary);
         if (!in || fs::is_directory(path)) {
             if (from) fail(from, "cannot read included file \"" + path + "\"");
@@ -159,6 +163,7 @@ class Parser {
     }
 
   private:
+    static constexpr size_t kMaxIncludeDepth = 64;
     std::set<std::string> active_;
 
     [[noreturn]] static void fail(const PbrtLocation* at, const std::string& what) {

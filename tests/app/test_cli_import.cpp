@@ -121,3 +121,32 @@ TEST_CASE("import and render of bad pbrt input exit 2 naming file and line, writ
         CHECK(listing(dir.work) == before);
     }
 }
+
+TEST_CASE("import refuses an output that is not a .json file: exit 2 and its inputs unharmed",
+          "[pbrt][cli]") {
+    // import -o in.pbrt replaced the scene with its own JSON, -o body.pbrt the file it
+    // includes, -o grey.png its texture, all with exit 0; a folder gave exit 1 and "Success".
+    TempDir dir;
+    write(dir.work / "main.pbrt", "WorldBegin\nInclude \"body.pbrt\"\n");
+    write(dir.work / "body.pbrt", "Shape \"sphere\"\n");
+    fs::create_directories(dir.work / "folder.json");
+    const auto before = listing(dir.work);
+    struct Case {
+        std::string output, message;
+    };
+    for (const Case& c : {Case{"main.pbrt", "-o: main.pbrt must end in .json"},
+                          Case{"body.pbrt", "-o: body.pbrt must end in .json"},
+                          Case{"out.exr", "-o: out.exr must end in .json"},
+                          Case{"folder.json", "-o: folder.json is a folder"},
+                          Case{"no/such/out.json", "output folder"},
+                          Case{"''", "--output: an empty value is not allowed"}}) {
+        INFO(c.output);
+        const Run r = cli("import main.pbrt -o " + c.output, dir);
+        INFO(r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(lineCount(r.err) == 1);
+        CHECK(r.err.find(c.message) != std::string::npos);
+        CHECK(listing(dir.work) == before);
+    }
+    CHECK(cli("import main.pbrt -o main.json", dir).exit_code == 0);
+}

@@ -827,3 +827,24 @@ TEST_CASE("a folder given where a file is read is named as a folder not as missi
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("room.obj: is a folder, not a mesh file") && Contains("file"));
 }
+
+TEST_CASE("render refuses a device as an output and empty option values: exit 2", "[io]") {
+    // Outputs are written beside their name and renamed over it: a device would be replaced
+    // (as root, /dev/full became a JSON file).
+    TempDir dir;
+    writeScene(dir, tinyScene(), "tiny.json");
+    const std::set<std::string> start = listing(dir.work);
+    Run r = cli("render tiny.json --checkpoint /dev/null --quiet", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("--checkpoint: /dev/null is not a regular file"));
+    for (const char* args : {"-o ''", "--checkpoint ''", "--resume ''"}) {
+        INFO(args);
+        r = cli(std::string("render tiny.json --quiet ") + args, dir);
+        INFO(r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(lineCount(r.err) == 1);
+        CHECK_THAT(r.err, Contains("an empty value is not allowed"));
+    }
+    CHECK(listing(dir.work) == start);
+}

@@ -278,3 +278,29 @@ TEST_CASE("pipeline-check: bad input exits 2 and writes nothing", "[pipeline]") 
     }
     CHECK(listing(dir.work) == std::set<std::string>{"a_file"});
 }
+
+TEST_CASE("pipeline-check: empty or infinite option values and a report file in the way exit 2",
+          "[pipeline]") {
+    // --tolerance inf let every pipeline pass; --ocio-config "" fell back to the default config;
+    // --report "" wrote no report, exit 0; a folder named report.html failed at the end (exit 1)
+    // with report.json already written.
+    TempDir dir;
+    const std::string config = " --ocio-config " + quote(kShippedConfig);
+    for (const std::string& args :
+         {config + " --tolerance inf", config + " --tolerance nan",
+          std::string(" --ocio-config ''"), config + " --colorspace ''", config + " --report ''"}) {
+        INFO(args);
+        const Run r = cli("pipeline-check" + args, dir);
+        INFO(r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(lineCount(r.err) == 1);
+        CHECK((r.err.find("finite") != std::string::npos ||
+               r.err.find("an empty value is not allowed") != std::string::npos));
+    }
+    fs::create_directories(dir.work / "out" / "report.html");
+    const Run r = cli("pipeline-check" + config + " --report out", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("report.html exists and is not a regular file") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir.work / "out" / "report.json"));
+}

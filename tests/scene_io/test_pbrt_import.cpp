@@ -292,6 +292,24 @@ TEST_CASE("pbrt import: malformed input is an InputError naming the file and lin
     }
 }
 
+TEST_CASE("pbrt import: Include nested beyond 64 files is refused naming the file and line",
+          "[pbrt]") {
+    // A chain of 6 000 overflowed the parser's stack (exit 139, no message).
+    const fs::path& tmp = test::processScratchDir("candela-pbrt-include-depth");
+    const int files = 100;
+    for (int k = 0; k < files; ++k)
+        std::ofstream(tmp / ("i" + std::to_string(k) + ".pbrt"))
+            << (k == 0 ? "WorldBegin\n" : "# level " + std::to_string(k) + "\n") << "Include \"i"
+            << k + 1 << ".pbrt\"\n";
+    std::ofstream(tmp / ("i" + std::to_string(files) + ".pbrt")) << "Shape \"sphere\"\n";
+    const std::string e = errorOf([&] { loadScene((tmp / "i0.pbrt").string()); });
+    CHECK(e.find("i63.pbrt:2: Include nested deeper than 64 files") != std::string::npos);
+    INFO(e);
+    // 64 deep is fine.
+    std::ofstream(tmp / "i63.pbrt") << "Shape \"sphere\"\n";
+    CHECK(loadScene((tmp / "i0.pbrt").string()).scene != nullptr);
+}
+
 TEST_CASE("pbrt import: import -> JSON -> load is the scene loading the .pbrt builds", "[pbrt]") {
     for (const char* name : {"pbrt-v4_cornell_spectral", "lights", "materials", "instances"}) {
         const fs::path pbrt = kDir / (std::string(name) + ".pbrt");

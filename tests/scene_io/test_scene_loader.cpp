@@ -87,6 +87,26 @@ TEST_CASE("light amounts follow SPEC.md section 3", "[io][analytic]") {
     }
 }
 
+TEST_CASE("JSON nested beyond 512 levels is refused with its line and never a crash", "[io]") {
+    // 20 000 levels overflowed the parser's stack (exit 139, no message).
+    for (int depth : {600, 20000}) {
+        INFO(depth);
+        const std::string text = "{\"format\": \"candela/1\",\n\"x\": " + std::string(depth, '[') +
+                                 std::string(depth, ']') + "}";
+        CHECK_THROWS_AS(JsonDocument::parse(text, "deep.json"), InputError);
+        CHECK_THROWS_WITH(JsonDocument::parse(text, "deep.json"),
+                          Contains("deep.json:2:") && Contains("deeper than 512 levels"));
+    }
+    // 512 levels are still JSON (the document's own object is one of them).
+    const std::string ok = std::string(511, '[') + std::string(511, ']');
+    CHECK(JsonDocument::parse("{\"a\": " + ok + "}", "ok.json").root()["a"].is_array());
+    // A byte that is no JSON text is named as a byte, not printed raw into the message.
+    CHECK_THROWS_WITH(JsonDocument::parse(std::string("{\"a\": \x01}"), "bin.json"),
+                      Contains("bin.json:1:") && Contains("unexpected byte 0x01"));
+    CHECK_THROWS_WITH(JsonDocument::parse(std::string("{\"a\": \0}", 8), "nul.json"),
+                      Contains("unexpected byte 0x00"));
+}
+
 TEST_CASE("bad scene input names the file, the line and the key path", "[io]") {
     struct Case {
         const char* what;
