@@ -157,6 +157,8 @@ class Converter {
     GraphicsState gs_;
     std::vector<GraphicsState> stack_;
     std::vector<char> stack_kind_;  // 'A' attribute, 'T' transform
+    std::vector<PbrtLocation> stack_loc_;  // where each open block began, for "never closed"
+    PbrtLocation object_loc_;              // where the open ObjectBegin is
     std::map<std::string, PbrtMatrix> coordinate_systems_;
     std::map<std::string, std::string> named_materials_;  // pbrt name -> JSON name
     std::map<std::string, bool> named_interface_;
@@ -186,6 +188,7 @@ class Converter {
 
     // statements (pbrt_scene.cpp)
     void statement(const PbrtStatement& st);
+    void blockRules(const PbrtStatement& st);  // options before WorldBegin, the scene after
 
     // camera, film, sampler, integrator (pbrt_scene.cpp)
     void camera(const PbrtStatement& st);

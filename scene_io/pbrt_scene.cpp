@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "scene_io/pbrt_converter.h"
 #include "spectral/constants.h"
@@ -26,10 +27,54 @@ PbrtImport Converter::run(const std::vector<PbrtStatement>& statements) {
         {"exr", stem_ + ".exr"},
         {"png", stem_ + ".png"},
         {"png_exposure_EV", std::log2(kLuminousEfficacyMax_lm_W * kPbrtCieYIntegral_nm)}};
-    for (const auto& st : statements) statement(st);
+    for (const auto& st : statements) {
+        blockRules(st);
+        statement(st);
+    }
+    // pbrt-v4 refuses these at the end of its input too (EndOfFiles).
+    if (current_object_)
+        fail(object_loc_,
+             "ObjectBegin \"" + current_object_name_ + "\" is never closed by ObjectEnd");
+    for (size_t i = 0; i < stack_kind_.size(); ++i)
+        fail(stack_loc_[i],
+             std::string(stack_kind_[i] == 'A' ? "AttributeBegin" : "TransformBegin") +
+                 " is never closed by " +
+                 (stack_kind_[i] == 'A' ? "AttributeEnd" : "TransformEnd"));
+    if (!world_) {
+        if (statements.empty())
+            throw InputError(out_.source + ":1: no pbrt-v4 statement (an empty scene file)");
+        fail(statements.back().loc, "the file ends without WorldBegin: it describes no scene");
+    }
     finishCamera();
     if (s["lights"].empty()) s.erase("lights");
     return std::move(out_);
+}
+
+// pbrt-v4's two blocks (its VERIFY_OPTIONS and VERIFY_WORLD): rendering options before
+// WorldBegin, the scene after it. A Camera after WorldBegin was taken as at the origin, a Shape
+// before it was placed through the camera's matrix, both in silence.
+void Converter::blockRules(const PbrtStatement& st) {
+    static const std::set<std::string> options_only = {"Camera",     "Film",          "Sampler",
+                                                       "Integrator", "PixelFilter",   "Accelerator",
+                                                       "WorldBegin", "TransformTimes"};
+    static const std::set<std::string> world_only = {
+        "AttributeBegin", "AttributeEnd",      "Attribute",   "Shape",
+        "LightSource",    "AreaLightSource",   "Material",    "MakeNamedMaterial",
+        "NamedMaterial",  "Texture",           "ObjectBegin", "ObjectEnd",
+        "ObjectInstance", "ReverseOrientation"};
+    const std::string& k = st.keyword;
+    if (world_ && options_only.count(k))
+        fail(st.loc, k == "WorldBegin" ? std::string("a second WorldBegin")
+                                       : k + " after WorldBegin (pbrt-v4 takes rendering options "
+                                             "only before it)");
+    if (!world_ && world_only.count(k))
+        fail(st.loc, k + " before WorldBegin (pbrt-v4 takes the scene only after it)");
+    // pbrt-v4: "parameter redefined".
+    for (size_t i = 0; i < st.params.size(); ++i)
+        for (size_t j = 0; j < i; ++j)
+            if (st.params[i].name == st.params[j].name)
+                fail(st.params[i].loc, k + ": parameter \"" + st.params[i].name +
+                                           "\" given twice (pbrt-v4 refuses it as redefined)");
 }
 
 void Converter::statement(const PbrtStatement& st) {
@@ -38,6 +83,7 @@ void Converter::statement(const PbrtStatement& st) {
     if (k == "AttributeBegin" || k == "TransformBegin") {
         stack_.push_back(gs_);
         stack_kind_.push_back(k == "AttributeBegin" ? 'A' : 'T');
+        stack_loc_.push_back(st.loc);
     } else if (k == "AttributeEnd" || k == "TransformEnd") {
         if (stack_.empty()) fail(st.loc, "unmatched " + k);
         if (k == "AttributeEnd") {
@@ -47,6 +93,7 @@ void Converter::statement(const PbrtStatement& st) {
         }
         stack_.pop_back();
         stack_kind_.pop_back();
+        stack_loc_.pop_back();
     } else if (k == "Identity") {
         gs_.ctm = PbrtMatrix();
     } else if (k == "Translate") {
@@ -162,6 +209,8 @@ void Converter::statement(const PbrtStatement& st) {
             fail(st.loc, "ObjectBegin: object \"" + st.strings[0] + "\" redefined");
         stack_.push_back(gs_);
         stack_kind_.push_back('A');
+        stack_loc_.push_back(st.loc);
+        object_loc_ = st.loc;
         current_object_ = &objects_[st.strings[0]];
         current_object_name_ = st.strings[0];
     } else if (k == "ObjectEnd") {
@@ -171,6 +220,7 @@ void Converter::statement(const PbrtStatement& st) {
             gs_ = stack_.back();
             stack_.pop_back();
             stack_kind_.pop_back();
+            stack_loc_.pop_back();
         }
     } else if (k == "ObjectInstance") {
         if (current_object_) fail(st.loc, "ObjectInstance inside ObjectBegin");

@@ -283,6 +283,20 @@ TEST_CASE("pbrt import: malformed input is an InputError naming the file and lin
         {"WorldBegin\nShape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] "
          "\"integer indices\" [0 1 5]\n",
          "test.pbrt:2: Shape \"trianglemesh\": index 5 is out of range"},
+        // pbrt-v4's block rules and end-of-input checks: each once imported with exit 0, the
+        // shapes dropped, the camera moved to the origin or shapes placed by the camera matrix.
+        {"WorldBegin\nAttributeBegin\nShape \"sphere\"\n",
+         "test.pbrt:2: AttributeBegin is never closed by AttributeEnd"},
+        {"WorldBegin\nObjectBegin \"a\"\nShape \"sphere\"\n",
+         "test.pbrt:2: ObjectBegin \"a\" is never closed by ObjectEnd"},
+        {"LookAt 0 0 5 0 0 0 0 1 0\nWorldBegin\n\nCamera \"perspective\"\n",
+         "test.pbrt:4: Camera after WorldBegin"},
+        {"WorldBegin\nWorldBegin\n", "test.pbrt:2: a second WorldBegin"},
+        {"Shape \"sphere\"\n", "test.pbrt:1: Shape before WorldBegin"},
+        {"LookAt 0 0 5 0 0 0 0 1 0\n", "test.pbrt:1: the file ends without WorldBegin"},
+        {"# nothing but a comment\n", "test.pbrt:1: no pbrt-v4 statement"},
+        {"WorldBegin\nShape \"sphere\" \"float radius\" 1\n  \"float radius\" 2\n",
+         "test.pbrt:3: Shape: parameter \"radius\" given twice"},
     };
     for (const Case& c : cases) {
         INFO(c.text);
