@@ -23,6 +23,16 @@ int channelNamed(const OIIO::ImageSpec& spec, const char* name) {
     return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
+// OpenImageIO's messages, one per line as its readers queue them ("Read error: hit end of
+// file\nPNG read error: ...\nPNG library error"), joined into the one line Candela reports.
+std::string oneLine(std::string message) {
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+        message.pop_back();
+    for (std::size_t at = message.find('\n'); at != std::string::npos; at = message.find('\n', at))
+        message.replace(at, 1, "; ");
+    return message;
+}
+
 std::string joined(const std::vector<std::string>& names) {
     std::string out;
     for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -42,10 +52,11 @@ ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
         OIIO::ImageSpec spec;
         if (in &&
             !(in->supports("ioproxy") && in->set_ioproxy(proxy) && in->open(path, spec, config)))
-            throw ReadError(path +
-                            ": not an image OpenImageIO can read from memory: " + in->geterror());
+            throw ReadError(path + ": not an image OpenImageIO can read from memory: " +
+                            oneLine(in->geterror()));
     }
-    if (!in) throw ReadError(path + ": not an image OpenImageIO can read: " + OIIO::geterror());
+    if (!in)
+        throw ReadError(path + ": not an image OpenImageIO can read: " + oneLine(OIIO::geterror()));
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.deep) throw ReadError(path + ": deep images are not supported");
     if (spec.depth > 1) throw ReadError(path + ": volume images are not supported");
@@ -98,8 +109,14 @@ ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
                         std::to_string(img.height) + " pixels of " + std::to_string(n) +
                         " channels: too large to read into memory");
     }
-    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, file_pixels.data()))
-        throw ReadError(path + ": cannot read the pixels: " + in->geterror());
+    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, file_pixels.data())) {
+        const std::string why = oneLine(in->geterror());
+        throw ReadError(path + ": cannot read the pixels: " + why);
+    }
+    // A reader that filled in what it could not read (a truncated JPEG comes back grey below
+    // the cut, read_image true) leaves its complaint: a damaged file is bad input, not a texture.
+    if (const std::string damage = in->geterror(); !damage.empty())
+        throw ReadError(path + ": damaged image: " + oneLine(damage));
     in->close();
     for (std::size_t p = 0; p < static_cast<std::size_t>(img.width) * img.height; ++p) {
         const float* src = &file_pixels[p * n];

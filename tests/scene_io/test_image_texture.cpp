@@ -10,6 +10,9 @@
 //   - a white (rho = 1) smooth-normal sphere mesh under the dome (a furnace) never exceeds 1.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -20,11 +23,13 @@
 #include "spectral/constants.h"
 #include "spectral/error.h"
 #include "spectral/rgb_to_spectrum.h"
+#include "support/scratch_dir.h"
 
 using namespace candela;
 using candela::test::Estimate;
 using candela::test::sampleMean;
 using Catch::Contains;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -125,6 +130,38 @@ TEST_CASE("linear encoding reads the code values as reflectances", "[io]") {
     const Estimate e =
         radiance(*s.scene, Ray{{1.0 / 128, 1 - 1.0 / 128, 1}, {0, 0, -1}}, 550, 16, 4);
     CHECK(e.mean == Approx(50.0 / 255).epsilon(1e-4));
+}
+
+TEST_CASE("a truncated texture is bad input in one line, never a part-grey texture", "[io]") {
+    // A JPEG cut short came back from OpenImageIO grey below the cut, with read_image true, and
+    // was rendered; a PNG cut short gave a three-line message.
+    const fs::path& dir = test::processScratchDir("candela-test-truncated-textures");
+    const auto cut = [&](const char* name, std::size_t bytes) {
+        std::ifstream in(std::string(CANDELA_TEST_DATA_DIR "/scene_io/") + name, std::ios::binary);
+        std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        REQUIRE(data.size() > bytes);
+        const fs::path out = dir / (std::string("cut_") + name);
+        std::ofstream(out, std::ios::binary) << data.substr(0, bytes);
+        return out.string();
+    };
+    // The whole JPEG reads (checker64.png through oiiotool, tests/data/scene_io/README.md).
+    CHECK_NOTHROW(load(domeScene(R"({"texture": ")" +
+                                 std::string(CANDELA_TEST_DATA_DIR "/scene_io/checker64.jpg") +
+                                 R"(", "encoding": "sRGB"})")));
+    const std::string jpeg = cut("checker64.jpg", 2000);
+    requireLoadError(domeScene(R"({"texture": ")" + jpeg + R"(", "encoding": "sRGB"})"),
+                     {"texture.json:2", "materials.tex.albedo.texture", "cut_checker64.jpg",
+                      "damaged image", "Premature end of JPEG file"});
+    const std::string png = cut("checker64.png", 120);
+    try {
+        load(domeScene(R"({"texture": ")" + png + R"(", "encoding": "sRGB"})"));
+        FAIL("no InputError");
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        INFO(what);
+        CHECK_THAT(what, Contains("cut_checker64.png"));
+        CHECK(what.find('\n') == std::string::npos);
+    }
 }
 
 TEST_CASE("bad textures: InputError naming file, key and line", "[io]") {
