@@ -30,6 +30,9 @@ void checkOutputTargets(const std::vector<OutputTarget>& targets) {
             throw InputError(t.where + ": " + t.path + " must end in " + t.extension +
                              " (the file is written in that format)");
         const fs::path file = fs::absolute(t.path);
+        if (fs::exists(file.parent_path()) && !fs::is_directory(file.parent_path()))
+            throw InputError(t.where + ": " + file.parent_path().string() +
+                             " is a file, not a folder (" + t.path + ")");
         if (!fs::is_directory(file.parent_path()))
             throw InputError(t.where + ": output folder " + file.parent_path().string() +
                              " does not exist (" + t.path + ")");

@@ -101,6 +101,8 @@ OcioConfig OcioConfig::load(const std::string& explicit_path) {
         }
     }
     std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path + " (" + origin + "): is a folder, not an OCIO config file");
     if (!std::filesystem::is_regular_file(path, ec))
         throw InputError(path + " (" + origin + "): no such OCIO config file");
     try {

@@ -96,8 +96,7 @@ std::unique_ptr<ImageIntensityDistribution> goniometricDistribution(const SceneC
     }
 
     const JsonLoc file_at = at.key("goniometric");
-    const std::string path =
-        ctx.resolvePath(ctx.string(ctx.require(d, at, "goniometric"), file_at));
+    const std::string path = ctx.filePath(ctx.require(d, at, "goniometric"), file_at);
     try {
         return std::make_unique<ImageIntensityDistribution>(readIntensityImage(path, encoding),
                                                             mapping, interpolation, frame);

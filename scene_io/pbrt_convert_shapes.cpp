@@ -287,9 +287,10 @@ void Converter::shape(const PbrtStatement& st, const GraphicsState& g, const Pbr
         const std::string file = p.getString("filename", "");
         if (file.empty()) fail(st.loc, p.what() + ": needs \"string filename\"");
         const std::string path = resolveFile(file, st.loc);
+        if (fs::is_directory(path))
+            fail(st.loc, p.what() + ": \"" + file + "\" is a folder, not a mesh file");
         std::ifstream in(path);
-        if (!in || fs::is_directory(path))
-            fail(st.loc, p.what() + ": cannot read mesh file \"" + file + "\"");
+        if (!in) fail(st.loc, p.what() + ": cannot read mesh file \"" + file + "\"");
         if (p.find("displacement")) unsupported("displacement", st.loc, "plymesh displacement");
         p.findTyped("edgelength", {"float"});
         p.finish();

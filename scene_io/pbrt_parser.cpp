@@ -241,6 +241,13 @@ class Parser {
                      (tokens[i].text == "true" || tokens[i].text == "false")))) {
             values.push_back(&tokens[i++]);
         } else {
+            // A word where a number goes ("nan", "inf") is a malformed number, not a missing one.
+            const bool numeric_type = p.type != "string" && p.type != "texture" &&
+                                      p.type != "bool" && p.type != "spectrum";
+            if (i < tokens.size() && tokens[i].kind == PbrtToken::Kind::Word && numeric_type &&
+                grammar().find(tokens[i].text) == grammar().end())
+                fail(&tokens[i].loc,
+                     "parameter \"" + p.name + "\": malformed number \"" + tokens[i].text + "\"");
             fail(i < tokens.size() ? &tokens[i].loc : &end_loc,
                  "parameter \"" + p.name + "\" has no value");
         }

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "spectral/error.h"
@@ -89,9 +90,15 @@ std::vector<PbrtToken> tokenizePbrt(const std::string& text, const std::string& 
                 tokens.push_back({PbrtToken::Kind::Number, word, v, loc});
             } else {
                 for (char w : word)
-                    if (!std::isalnum(static_cast<unsigned char>(w)) && w != '_')
-                        fail("unexpected character '" + std::string(1, w) + "' in \"" + word +
-                             "\"");
+                    if (!std::isalnum(static_cast<unsigned char>(w)) && w != '_') {
+                        // A control byte (a NUL cut the message short) is named by its code.
+                        char code[8];
+                        std::snprintf(code, sizeof code, "0x%02X", static_cast<unsigned char>(w));
+                        fail(std::isprint(static_cast<unsigned char>(w))
+                                 ? "unexpected character '" + std::string(1, w) + "' in \"" + word +
+                                       "\""
+                                 : std::string("unexpected byte ") + code + " (not pbrt-v4 text)");
+                    }
                 tokens.push_back({PbrtToken::Kind::Word, word, 0, loc});
             }
         }

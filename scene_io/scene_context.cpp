@@ -108,6 +108,13 @@ Vec3 SceneContext::direction(const nlohmann::json& v, const JsonLoc& at) const {
     return normalize(d);
 }
 
+std::string SceneContext::filePath(const nlohmann::json& v, const JsonLoc& at) const {
+    const std::string name = string(v, at);
+    // An empty name would resolve to the scene's own folder ("is a folder, not an image file").
+    if (name.empty()) fail(at, "an empty file name");
+    return resolvePath(name);
+}
+
 std::string SceneContext::resolvePath(const std::string& p) const {
     std::filesystem::path path(p);
     if (path.is_absolute()) return p;

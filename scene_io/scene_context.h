@@ -58,6 +58,8 @@ class SceneContext {
 
     // A path in the scene file resolved against the scene's folder.
     std::string resolvePath(const std::string& p) const;
+    // The file a string value names (not empty), resolved against the scene's folder.
+    std::string filePath(const nlohmann::json& v, const JsonLoc& at) const;
     const JsonDocument& doc() const { return doc_; }
 
   private:

@@ -76,6 +76,7 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
                    "illuminance", "clamp_negative"});
     const JsonLoc file_at = at.key("file");
     const std::string file = ctx.string(ctx.require(v, at, "file"), file_at);
+    if (file.empty()) ctx.fail(file_at, "an empty file name");
     EnvironmentMapping mapping = EnvironmentMapping::LatLong;
     if (auto* m = ctx.find(v, "mapping")) {
         const std::string name = ctx.string(*m, at.key("mapping"));

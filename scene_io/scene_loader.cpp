@@ -458,7 +458,7 @@ class Loader {
         if (d->contains("goniometric")) return goniometricDistribution(ctx_, *d, dl, axis);
         ctx_.checkKeys(*d, dl, {"ies"});
         const JsonLoc il = dl.key("ies");
-        const std::string file = ctx_.resolvePath(ctx_.string(ctx_.require(*d, dl, "ies"), il));
+        const std::string file = ctx_.filePath(ctx_.require(*d, dl, "ies"), il);
         std::unique_ptr<IesDistribution> ies;
         try {
             ies = loadIesDistribution(file, axis);
@@ -513,7 +513,7 @@ class Loader {
                 }
                 if (auto* x = ctx_.find(v[i], "luxmap")) {
                     if (!spec.grid) ctx_.fail(s.key("luxmap"), "a lux map needs a grid sensor");
-                    spec.luxmap = ctx_.resolvePath(ctx_.string(*x, s.key("luxmap")));
+                    spec.luxmap = ctx_.filePath(*x, s.key("luxmap"));
                     luxmap_at = ctx_.where(s.key("luxmap"));
                 }
             } else if (type == "radiance") {
@@ -561,7 +561,7 @@ class Loader {
             auto* x = ctx_.find(*v, key);
             if (!x) return "";
             *where = ctx_.where(at.key(key));
-            return ctx_.resolvePath(ctx_.string(*x, at.key(key)));
+            return ctx_.filePath(*x, at.key(key));
         };
         OutputSpec& o = out_.outputs;
         o.exr = path("exr", &o.exr_at);

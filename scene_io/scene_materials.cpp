@@ -100,8 +100,7 @@ class MaterialReader {
     // every reflectance; filter optional, trilinear MIP mapping by default).
     SpectrumTextureRef imageTexture(const json& v, const JsonLoc& at) const {
         ctx_.checkKeys(v, at, {"texture", "encoding", "filter"});
-        const std::string file =
-            ctx_.resolvePath(ctx_.string(ctx_.require(v, at, "texture"), at.key("texture")));
+        const std::string file = ctx_.filePath(ctx_.require(v, at, "texture"), at.key("texture"));
         const JsonLoc eat = at.key("encoding");
         const std::string enc = ctx_.string(ctx_.require(v, at, "encoding"), eat);
         TextureEncoding encoding = TextureEncoding::Srgb;

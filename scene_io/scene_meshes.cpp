@@ -141,7 +141,7 @@ MeshShapeInput readMeshShape(const SceneContext& ctx, const json& v, const JsonL
             ctx.fail(at.key(k),
                      std::string("\"") + k + "\" belongs to an inline mesh, not to \"file\"");
     out.from_file = true;
-    out.what = ctx.resolvePath(ctx.string(v["file"], at.key("file")));
+    out.what = ctx.filePath(v["file"], at.key("file"));
     try {
         out.file = readMeshFile(out.what, t);
     } catch (const InputError& e) {

@@ -33,7 +33,7 @@ Spectrum parseSpectrum(const SceneContext& ctx, const nlohmann::json& v, const J
         }
         if (v.contains("file")) {
             ctx.checkKeys(v, at, {"file"});
-            const std::string path = ctx.resolvePath(ctx.string(v["file"], at.key("file")));
+            const std::string path = ctx.filePath(v["file"], at.key("file"));
             // The file's own errors name it and its line; the catch below adds the scene's.
             // Negative values are checked per use (lights here, albedo range in parseAlbedo).
             return spectrumFromCsvFile(path, false);

@@ -139,6 +139,7 @@ TEST_CASE("import refuses an output that is not a .json file: exit 2 and its inp
                           Case{"out.exr", "-o: out.exr must end in .json"},
                           Case{"folder.json", "-o: folder.json is a folder"},
                           Case{"no/such/out.json", "output folder"},
+                          Case{"body.pbrt/out.json", "body.pbrt is a file, not a folder"},
                           Case{"''", "--output: an empty value is not allowed"}}) {
         INFO(c.output);
         const Run r = cli("import main.pbrt -o " + c.output, dir);

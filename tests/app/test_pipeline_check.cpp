@@ -297,6 +297,10 @@ TEST_CASE("pipeline-check: empty or infinite option values and a report file in 
         CHECK((r.err.find("finite") != std::string::npos ||
                r.err.find("an empty value is not allowed") != std::string::npos));
     }
+    // A folder as the config.
+    const Run folder = cli("pipeline-check --ocio-config .", dir);
+    CHECK(folder.exit_code == 2);
+    CHECK(folder.err.find("is a folder, not an OCIO config file") != std::string::npos);
     fs::create_directories(dir.work / "out" / "report.html");
     const Run r = cli("pipeline-check" + config + " --report out", dir);
     INFO(r.err);

@@ -169,6 +169,12 @@ TEST_CASE("bad textures: InputError naming file, key and line", "[io]") {
                      {"texture.json:2", "materials.tex.albedo.texture", "not_an_image.png"});
     requireLoadError(domeScene(R"({"texture": "no_such.png", "encoding": "sRGB"})"),
                      {"texture.json:2", "materials.tex.albedo.texture", "no_such.png"});
+    // An empty name resolved to the scene's folder: "is a folder, not a image file".
+    requireLoadError(domeScene(R"({"texture": "", "encoding": "sRGB"})"),
+                     {"texture.json:2", "materials.tex.albedo.texture", "an empty file name"});
+    requireLoadError(
+        domeScene(R"({"texture": ".", "encoding": "sRGB"})"),
+        {"texture.json:2", "materials.tex.albedo.texture", "is a folder, not an image file"});
     requireLoadError(domeScene(R"({"texture": "texels2x2.png", "encoding": "gamma"})"),
                      {"texture.json:2", "materials.tex.albedo.encoding", "unknown encoding"});
     requireLoadError(domeScene(R"({"texture": "texels2x2.png"})"),

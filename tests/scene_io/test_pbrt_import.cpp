@@ -297,6 +297,10 @@ TEST_CASE("pbrt import: malformed input is an InputError naming the file and lin
         {"# nothing but a comment\n", "test.pbrt:1: no pbrt-v4 statement"},
         {"WorldBegin\nShape \"sphere\" \"float radius\" 1\n  \"float radius\" 2\n",
          "test.pbrt:3: Shape: parameter \"radius\" given twice"},
+        {"WorldBegin\nShape \"plymesh\" \"string filename\" \".\"\n",
+         "test.pbrt:2: Shape \"plymesh\": \".\" is a folder, not a mesh file"},
+        {"WorldBegin\nShape \"sphere\" \"float radius\" nan\n",
+         "test.pbrt:2: parameter \"radius\": malformed number \"nan\""},
     };
     for (const Case& c : cases) {
         INFO(c.text);
@@ -304,6 +308,9 @@ TEST_CASE("pbrt import: malformed input is an InputError naming the file and lin
         CHECK(e.rfind(c.starts, 0) == 0);
         INFO(e);
     }
+    // A NUL byte is named by its code: printed raw, it cut the message short.
+    const std::string nul = errorOf([&] { importText(std::string("WorldBegin\nSha\0pe\n", 16)); });
+    CHECK(nul == "test.pbrt:2: unexpected byte 0x00 (not pbrt-v4 text)");
 }
 
 TEST_CASE("pbrt import: Include nested beyond 64 files is refused naming the file and line",
