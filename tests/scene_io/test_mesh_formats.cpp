@@ -173,16 +173,21 @@ TEST_CASE("binary PLY data shorter than its header says: InputError at once", "[
         "property float y\nproperty float z\nelement face 1\n"
         "property list uchar int vertex_indices\nend_header\n";
     const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    auto write = [&](const std::string& name, const std::string& face_bytes) {
+    // The header (edited by `edit`: a substring and its replacement), the three vertices, then
+    // `face_bytes`.
+    auto write = [&](const std::string& name, const std::string& face_bytes,
+                     const std::string& edit_from = "", const std::string& edit_to = "") {
+        std::string h = header;
+        if (!edit_from.empty()) h.replace(h.find(edit_from), edit_from.size(), edit_to);
         std::ofstream out((dir / name).string(), std::ios::binary);
-        out << header;
+        out << h;
         out.write(reinterpret_cast<const char*>(xyz), sizeof xyz);
         out << face_bytes;
         return (dir / name).string();
     };
     const int32_t indices[3] = {0, 1, 2};
-    const std::string good_face =
-        std::string(1, '\3') + std::string(reinterpret_cast<const char*>(indices), 12);
+    const std::string index_bytes(reinterpret_cast<const char*>(indices), 12);
+    const std::string good_face = std::string(1, '\3') + index_bytes;
     // The well-formed file reads (the walk over the data agrees with Assimp).
     CHECK(readMeshFile(write("good.ply", good_face)).parts.at(0).mesh.indices.size() == 3);
     // Its face's list cut short, and missing.
@@ -192,29 +197,18 @@ TEST_CASE("binary PLY data shorter than its header says: InputError at once", "[
     requireInputError([&] { readMeshFile(write("noface.ply", "")); },
                       "noface.ply: malformed PLY: its binary data ends before the 1 'face'");
     // A list length of 2^31 - 1 (the header's length type made int).
-    std::string big_header = header;
-    big_header.replace(big_header.find("list uchar int"), 14, "list int int");
-    {
-        std::ofstream out((dir / "big.ply").string(), std::ios::binary);
-        out << big_header;
-        out.write(reinterpret_cast<const char*>(xyz), sizeof xyz);
-        const int32_t n = 0x7fffffff;
-        out.write(reinterpret_cast<const char*>(&n), 4);
-        out.write(reinterpret_cast<const char*>(indices), 12);
-    }
-    requireInputError([&] { readMeshFile((dir / "big.ply").string()); },
-                      "big.ply: malformed PLY: item 0 of 'face' has a list of 2147483647");
+    const int32_t huge = 0x7fffffff;
+    const std::string huge_face =
+        std::string(reinterpret_cast<const char*>(&huge), 4) + index_bytes;
+    requireInputError(
+        [&] { readMeshFile(write("big.ply", huge_face, "list uchar int", "list int int")); },
+        "big.ply: malformed PLY: item 0 of 'face' has a list of 2147483647");
     // Two billion faces declared in a file of 49 bytes.
-    std::string many = header;
-    many.replace(many.find("element face 1"), 14, "element face 2000000000");
-    {
-        std::ofstream out((dir / "many.ply").string(), std::ios::binary);
-        out << many;
-        out.write(reinterpret_cast<const char*>(xyz), sizeof xyz);
-        out << good_face;
-    }
-    requireInputError([&] { readMeshFile((dir / "many.ply").string()); },
-                      "many.ply: malformed PLY: its binary data ends before the 2000000000 'face'");
+    requireInputError(
+        [&] {
+            readMeshFile(write("many.ply", good_face, "element face 1", "element face 2000000000"));
+        },
+        "many.ply: malformed PLY: its binary data ends before the 2000000000 'face'");
 }
 
 TEST_CASE("PLY headers Assimp would loop on or misread: InputError, never a hang", "[io]") {

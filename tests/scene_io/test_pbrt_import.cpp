@@ -318,11 +318,20 @@ TEST_CASE("pbrt import: Include nested beyond 64 files is refused naming the fil
     // A chain of 6 000 overflowed the parser's stack (exit 139, no message).
     const fs::path& tmp = test::processScratchDir("candela-pbrt-include-depth");
     const int files = 100;
-    for (int k = 0; k < files; ++k)
-        std::ofstream(tmp / ("i" + std::to_string(k) + ".pbrt"))
-            << (k == 0 ? "WorldBegin\n" : "# level " + std::to_string(k) + "\n") << "Include \"i"
-            << k + 1 << ".pbrt\"\n";
-    std::ofstream(tmp / ("i" + std::to_string(files) + ".pbrt")) << "Shape \"sphere\"\n";
+    const auto name = [](int k) {
+        std::ostringstream n;
+        n << "i" << k << ".pbrt";
+        return n.str();
+    };
+    for (int k = 0; k < files; ++k) {
+        std::ofstream out(tmp / name(k));
+        if (k == 0)
+            out << "WorldBegin\n";
+        else
+            out << "# level " << k << "\n";
+        out << "Include \"" << name(k + 1) << "\"\n";
+    }
+    std::ofstream(tmp / name(files)) << "Shape \"sphere\"\n";
     const std::string e = errorOf([&] { loadScene((tmp / "i0.pbrt").string()); });
     CHECK(e.find("i63.pbrt:2: Include nested deeper than 64 files") != std::string::npos);
     INFO(e);
