@@ -98,6 +98,20 @@ int runCandela(int argc, char** argv) {
                                             : std::string();
                     },
                     "", "nonempty");
+    // And every number an option takes is finite (`convert --exposure nan` wrote NaN pixels,
+    // `--time-limit inf` was taken as no limit).
+    for (CLI::App* sub : app.get_subcommands({}))
+        for (CLI::Option* option : sub->get_options())
+            if (option->get_type_name().rfind("FLOAT", 0) == 0)
+                option->check(
+                    [](const std::string& text) {
+                        char* end = nullptr;
+                        const double v = std::strtod(text.c_str(), &end);
+                        return end == text.c_str() + text.size() && !std::isfinite(v)
+                                   ? "must be a finite number, got " + text
+                                   : std::string();
+                    },
+                    "", "finite");
 
     try {
         app.parse(argc, argv);

@@ -16,6 +16,7 @@
 
 #include "app/commands.h"
 #include "app/output_targets.h"
+#include "app/spectrum_argument.h"
 #include "picture_io/falsecolor.h"
 #include "picture_io/image_colorimetry.h"
 #include "picture_io/lux_map.h"
@@ -185,7 +186,12 @@ int runConvert(const ConvertCommand& cmd) {
 
     const Observer& obs = cmd.observer == "1964" ? cie1964() : cie1931();
     const std::string obs_name = cmd.observer == "1964" ? "CIE 1964 10 deg" : "CIE 1931 2 deg";
-    const Spectrum illuminant = namedSpectrum(cmd.illuminant);
+    Spectrum illuminant = Spectrum::constant(1.0);
+    try {
+        illuminant = spectrumFromArgument(cmd.illuminant);  // a name, a number or a CSV file
+    } catch (const InputError& e) {
+        throw InputError(std::string("--illuminant: ") + e.what());
+    }
 
     // Build the OCIO pipeline before the (possibly large) read, so a bad name fails fast.
     std::optional<OcioConfig> config;
@@ -223,6 +229,13 @@ int runConvert(const ConvertCommand& cmd) {
     const bool reflective = img.kind() == SpectralKind::Reflective;
     const BinnedColorimetry colour(img.bins(), obs,
                                    reflective ? std::optional<Spectrum>(illuminant) : std::nullopt);
+    // Reflective colour is relative to the perfect white under the illuminant: with no white
+    // (blackbody:1 seen through the file's bins) every pixel came out NaN, exit 0.
+    if (reflective &&
+        !(colour.reflectiveWhite().Y > 0 && std::isfinite(colour.reflectiveWhite().Y)))
+        throw InputError("--illuminant " + cmd.illuminant +
+                         ": no light the observer sees over the file's bins (the perfect white's "
+                         "Y is 0), so no colour is relative to it");
     const std::size_t n = img.pixelCount();
     auto xyzOf = [&](std::size_t p) {
         return reflective ? colour.reflectiveXYZ(img.pixel(p)) : colour.emissiveXYZ(img.pixel(p));

@@ -96,10 +96,13 @@ std::vector<Id> ownedBy(size_t count, int rank, int ranks) {
 void addProgressiveOptions(CLI::App* sub, ProgressiveOptions& o) {
     sub->add_option("--time-limit", o.time_limit_s,
                     "Stop after the last whole pass that fits in SECONDS (from the start)");
-    sub->add_option("--checkpoint", o.checkpoint,
-                    "Write a checkpoint to FILE every --checkpoint-every seconds and on a stop");
+    CLI::Option* checkpoint = sub->add_option(
+        "--checkpoint", o.checkpoint,
+        "Write a checkpoint to FILE every --checkpoint-every seconds and on a stop");
+    // Without a checkpoint to write it would be ignored in silence.
     sub->add_option("--checkpoint-every", o.checkpoint_every_s,
-                    "Seconds between checkpoints (default 300)");
+                    "Seconds between checkpoints (default 300)")
+        ->needs(checkpoint);
     sub->add_option("--resume", o.resume, "Go on from the checkpoint FILE to the requested spp");
 }
 

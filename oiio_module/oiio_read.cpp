@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -60,6 +61,20 @@ ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.deep) throw ReadError(path + ": deep images are not supported");
     if (spec.depth > 1) throw ReadError(path + ": volume images are not supported");
+    // Uncompressed formats (PFM, PNM) hold at least a byte a sample (PFM four): a header that
+    // claims more than the file holds is refused before its pixels are allocated (a 26-byte PFM
+    // claiming 12000 x 12000 took 4 GB and 16 s to fail).
+    if (!proxy && std::string(in->format_name()) == "pnm") {
+        std::error_code ec;
+        const auto file_bytes = std::filesystem::file_size(path, ec);
+        const double needed = static_cast<double>(spec.width) * spec.height * spec.nchannels *
+                              static_cast<double>(spec.format.size());
+        if (!ec && needed > static_cast<double>(file_bytes))
+            throw ReadError(path + ": truncated: its header claims " + std::to_string(spec.width) +
+                            " x " + std::to_string(spec.height) + " pixels of " +
+                            std::to_string(spec.nchannels) + " channels, more than its " +
+                            std::to_string(file_bytes) + " bytes hold");
+    }
 
     ImageFile img;
     img.width = spec.width, img.height = spec.height;
@@ -110,7 +125,8 @@ ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
                         " channels: too large to read into memory");
     }
     if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, file_pixels.data())) {
-        const std::string why = oneLine(in->geterror());
+        std::string why = oneLine(in->geterror());
+        if (why.empty()) why = "OpenImageIO gave no reason (a truncated file?)";
         throw ReadError(path + ": cannot read the pixels: " + why);
     }
     // A reader that filled in what it could not read (a truncated JPEG comes back grey below

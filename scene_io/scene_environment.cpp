@@ -143,7 +143,8 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
         }
     }
 
-    double factor = 0;  // k: a pixel of rgb (1, 1, 1) radiates k D65 W/m2/sr/nm
+    double factor = 0;    // k: a pixel of rgb (1, 1, 1) radiates k D65 W/m2/sr/nm
+    double per_unit = 1;  // by illuminance: what k = 1 gives, lx or W/m2
     try {
         if (by_radiance) {
             factor = amountScaleFactor(namedSpectrum("D65"), q, amount, min_nm, max_nm);
@@ -151,15 +152,18 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
             const EnvironmentIlluminance e =
                 environmentUpperIlluminance(image, mapping, min_nm, max_nm);
             const bool lux = unitKind(q, amount.unit) == UnitKind::Photometric;
-            const double per_unit = lux ? e.photometric_lx : e.radiometric_W_m2;
-            if (!(per_unit > 0))
-                ctx.fail(at.key(key),
-                         "the map is black above its horizon (about up), so no "
-                         "scale gives it an illuminance");
-            factor = amount.value / per_unit;
+            per_unit = lux ? e.photometric_lx : e.radiometric_W_m2;
         }
     } catch (const InputError& e) {
         ctx.fail(at.key(key), e.what());
+    }
+    // Outside the try: its own message already names the key (caught, it was named twice).
+    if (!by_radiance) {
+        if (!(per_unit > 0))
+            ctx.fail(at.key(key),
+                     "the map is black above its horizon (about up), so no scale gives it an "
+                     "illuminance");
+        factor = amount.value / per_unit;
     }
     return std::make_unique<EnvironmentLight>(std::move(image), mapping, frame, factor, min_nm,
                                               max_nm);

@@ -572,6 +572,16 @@ class Loader {
             out_.outputs.spectral_bin_nm = ctx_.positive(*x, at.key("spectral_bin_nm"));
             if (out_.outputs.spectral_bin_nm > maxNm() - minNm())
                 ctx_.fail(at.key("spectral_bin_nm"), "is wider than the wavelength range");
+            // Narrower bins wrapped the bin count around 32 bits (one 470 nm bin, exit 0) or
+            // asked for gigabytes per pixel.
+            const double bins = (maxNm() - minNm()) / out_.outputs.spectral_bin_nm;
+            if (bins > kMaxSpectralBins + 0.5) {
+                std::ostringstream m;
+                m << "gives " << bins << " bins over [" << minNm() << ", " << maxNm()
+                  << "] nm; at most " << kMaxSpectralBins << " (bins of "
+                  << (maxNm() - minNm()) / kMaxSpectralBins << " nm)";
+                ctx_.fail(at.key("spectral_bin_nm"), m.str());
+            }
         }
     }
 

@@ -22,6 +22,8 @@ namespace candela {
 // The most samples per pixel and per sensor point render.spp and --spp take (2^24; a sensor's own
 // "spp" key takes up to 2^26).
 inline constexpr int kMaxSamplesPerPoint = 1 << 24;
+// The most spectral bins outputs.spectral_bin_nm may ask for (0.047 nm over 360-830 nm).
+inline constexpr int kMaxSpectralBins = 10000;
 
 struct CameraSpec {
     Vec3 from{0, 0, 0}, to{0, 0, -1}, up{0, 1, 0};

@@ -14,7 +14,10 @@ namespace candela {
 
 SpectralBinning::SpectralBinning(double min_nm, double max_nm, double bin_nm) : min_nm_(min_nm) {
     if (!(bin_nm > 0)) throw InputError("spectral_bin_nm must be positive");
-    count_ = std::max(1, static_cast<int>(std::lround((max_nm - min_nm) / bin_nm)));
+    // In double first: a bin count beyond an int wrapped around (the loader refuses such bins).
+    const double count = std::round((max_nm - min_nm) / bin_nm);
+    if (!(count < 1e9)) throw InputError("spectral_bin_nm gives too many bins");
+    count_ = std::max(1, static_cast<int>(count));
     width_nm_ = (max_nm - min_nm) / count_;
 }
 

@@ -234,6 +234,9 @@ TEST_CASE("bad input: exit 2, one message naming the problem, no output file", "
     const fs::path plain = scratch("plain.exr");
     writePlanesExr(plain.string(), 2, 2, {{"Y", "", {1, 2, 3, 4}}});
 
+    const fs::path white = scratch("white.exr");
+    writeSpectralExr(white.string(), binned(Spectrum::constant(1.0), SpectralKind::Reflective));
+
     const fs::path mixed = scratch("mixed.exr");
     SpectralImage m = binned(d65At100Nits(), SpectralKind::Emissive);
     m.addPlane("T.500,000000nm", "");
@@ -252,7 +255,12 @@ TEST_CASE("bad input: exit 2, one message naming the problem, no output file", "
         {"convert " + q(good) + " --to rgb --display Cinema -o " + q(out_png), "Cinema"},
         {"convert " + q(good) + " --to jpeg -o " + q(out), "jpeg"},
         {"convert " + q(good) + " --to lab -o " + q(out), "reflective"},
-        {"convert " + q(good) + " --to xyz --illuminant D66 -o " + q(out), "D66"},
+        {"convert " + q(good) + " --to xyz --illuminant D66 -o " + q(out), "--illuminant: unknown"},
+        // No white to be relative to: every L, a, b was NaN, exit 0.
+        {"convert " + q(white) + " --to lab --illuminant blackbody:1 -o " + q(out),
+         "--illuminant blackbody:1: no light the observer sees"},
+        {"convert " + q(good) + " --to rgb --exposure nan -o " + q(out_png),
+         "--exposure: must be a finite number, got nan"},
         {"convert " + q(good) + " --to luminance -o " + q(scratch("nowhere") / "x.exr"),
          "output folder"},
     };

@@ -297,7 +297,8 @@ TEST_CASE("bad checkpoints and progressive options: exit 2, named, checkpoint un
     // Options out of range.
     refused("render s.json --quiet --time-limit 0", "--time-limit must be > 0");
     refused("render s.json --quiet --time-limit -3", "--time-limit must be > 0");
-    refused("measure s.json --quiet --checkpoint-every 0", "--checkpoint-every must be > 0");
+    refused("measure s.json --quiet --checkpoint c.bin --checkpoint-every 0",
+            "--checkpoint-every must be > 0");
     refused("render s.json --quiet --checkpoint nowhere/ck.bin", "does not exist");
     refused("render s.json --quiet --checkpoint .", "is a folder");
     refused("render s.json --quiet --resume missing.bin", "missing.bin: cannot read");

@@ -838,6 +838,15 @@ TEST_CASE("render refuses a device as an output and empty option values: exit 2"
     INFO(r.err);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("--checkpoint: /dev/null is not a regular file"));
+    // A number that is not finite, and a checkpoint interval without a checkpoint (ignored).
+    for (const char* args : {"--time-limit inf", "--checkpoint-every 5"}) {
+        INFO(args);
+        r = cli(std::string("render tiny.json --quiet ") + args, dir);
+        INFO(r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(lineCount(r.err) == 1);
+        CHECK_THAT(r.err, Contains("must be a finite number") || Contains("requires --checkpoint"));
+    }
     for (const char* args : {"-o ''", "--checkpoint ''", "--resume ''"}) {
         INFO(args);
         r = cli(std::string("render tiny.json --quiet ") + args, dir);

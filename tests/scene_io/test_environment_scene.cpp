@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "scene_io/scene_loader.h"
@@ -141,6 +142,9 @@ TEST_CASE("environment scene: bad input names file, key and line", "[io]") {
     });
     // A NaN in the green channel of a pixel below the horizon, under an illuminance amount
     // (whose integral only reads the upper half): still rejected, by the loader.
+    // A PFM header of 12000 x 12000 pixels and no pixels: refused before 4 GB are allocated.
+    const std::string truncated = (tmpDir() / "truncated.pfm").string();
+    std::ofstream(truncated, std::ios::binary) << "PF\n12000 12000\n-1.0\n";
     const std::string nan_low = writeMap("nan_low.exr", 8, 4, [](int x, int y) {
         return std::array<float, 3>{1, x == 2 && y == 3 ? NAN : 1.0f, 1};
     });
@@ -174,6 +178,8 @@ TEST_CASE("environment scene: bad input names file, key and line", "[io]") {
         {R"("file": ")" + ok + R"(", )" + R + R"(, "illuminance": {"value": 1, "unit": "lx"})",
          "lights[0].illuminance", "exactly one"},
         {R"("file": ")" + ok + R"(")", "lights[0]", "exactly one amount"},
+        {R"("file": ")" + truncated + R"(", "radiance": {"value": 1, "unit": "W/m2/sr"})",
+         "lights[0].file", "truncated: its header claims 12000 x 12000 pixels"},
         {R"("file": ")" + black_top + R"(", "illuminance": {"value": 1, "unit": "lx"})",
          "lights[0].illuminance", "black above"},
         {R"("file": ")" + ok + R"(", "matrix": [[1, 0, 0], [0, 2, 0], [0, 0, 1]], )" + R,
@@ -198,6 +204,8 @@ TEST_CASE("environment scene: bad input names file, key and line", "[io]") {
             INFO(msg);
             CHECK_THAT(msg, Contains("env.json:"));
             if (!c.key.empty()) CHECK_THAT(msg, Contains(c.key));
+            // The key named once (the black-map message once carried file, line and key twice).
+            if (!c.key.empty()) CHECK(msg.find(c.key + ":") == msg.rfind(c.key + ":"));
             if (!c.message.empty()) CHECK_THAT(msg, Contains(c.message));
         }
     }

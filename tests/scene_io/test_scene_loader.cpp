@@ -107,6 +107,22 @@ TEST_CASE("JSON nested beyond 512 levels is refused with its line and never a cr
                       Contains("unexpected byte 0x00"));
 }
 
+TEST_CASE("spectral bins narrower than 10 000 to the range are refused, never wrapped", "[io]") {
+    // 1e-8 nm bins over 360-830 nm wrapped the bin count around 32 bits: one 470 nm bin, exit 0.
+    for (const char* bin : {"1e-8", "1e-300", "0.04"}) {
+        INFO(bin);
+        const std::string text =
+            scene(std::string("\"outputs\": {\"spectral_bin_nm\": ") + bin + "}");
+        CHECK_THROWS_WITH(
+            loadSceneFromText(text, "bins.json", "."),
+            Contains("bins.json:4: outputs.spectral_bin_nm") && Contains("at most 10000"));
+    }
+    // 0.047 nm: 10 000 bins exactly, allowed.
+    const LoadedScene s =
+        loadSceneFromText(scene("\"outputs\": {\"spectral_bin_nm\": 0.047}"), "bins.json", ".");
+    CHECK(s.outputs.spectral_bin_nm == 0.047);
+}
+
 TEST_CASE("bad scene input names the file, the line and the key path", "[io]") {
     struct Case {
         const char* what;
