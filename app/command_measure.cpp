@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/memory_estimate.h"
 #include "app/mpi_world.h"
 #include "app/progressive_run.h"
 #include "app/scene_run.h"
@@ -27,15 +28,16 @@ int runMeasure(const MeasureCommand& cmd) {
     const LoadedScene scene = loadScene(cmd.scene);
     if (scene.sensors.empty())
         throw InputError(cmd.scene + ": sensors: the scene has no sensors to measure");
+    const int spp = effectiveSpp(scene, cmd.run);
+    checkRunMemory(scene, cmd.scene, spp, nullptr);  // before any work, as render
     validateProgressiveOptions(cmd.progressive);
     ProgressiveResult run =
         runProgressive(scene, cmd.run, cmd.progressive, false, true, cmd.run.quiet);
     if (!MpiWorld::isRoot()) return 0;  // rank 0 prints
     const std::string stopped = run.stop_signal == SIGINT    ? "SIGINT"
                                 : run.stop_signal == SIGTERM ? "SIGTERM"
-                                : run.time_limited          ? "time limit"
-                                                            : "";
-    const int spp = effectiveSpp(scene, cmd.run);
+                                : run.time_limited           ? "time limit"
+                                                             : "";
     std::cout << partialSensorsJson(run.sensors, spp, run.pass, run.passes, stopped,
                                     filmMetadata(scene, cmd.run, spp))
                      .dump(1)

@@ -74,33 +74,6 @@ std::vector<OutputTarget> outputTargets(const LoadedScene& s, bool exr_from_opti
     return t;
 }
 
-// Refuses (InputError, exit 2) before any work when the camera's film and image would not fit in
-// the memory this machine has available (app/memory_estimate.h).
-void checkRenderMemory(const LoadedScene& scene, const std::string& what, int spp,
-                       const SpectralExrWriteOptions& exr_options) {
-    if (!scene.camera) return;
-    const auto available = availableMemory();
-    if (!available) return;  // no /proc/meminfo: nothing to compare with
-    const int bins =
-        SpectralBinning(scene.spectral.min_nm, scene.spectral.max_nm, scene.outputs.spectral_bin_nm)
-            .count();
-    const int width = scene.camera->width, height = scene.camera->height;
-    // The EXR holds the bins and the image's 8 planes.
-    const uint64_t writer_bytes =
-        scene.outputs.exr.empty()
-            ? 0
-            : exrWriterBufferBytes(width, static_cast<std::size_t>(bins) + 8, exr_options);
-    const uint64_t samples_per_pixel =
-        static_cast<uint64_t>(spp) * scene.scene->wavelengthSampler().activeLanes();
-    const RenderMemoryEstimate estimate =
-        estimateRenderMemory(width, height, bins, samples_per_pixel,
-                             scene.scene && scene.scene->terminatesLanes(),
-                             scene.scene ? triangleCount(*scene.scene) : 0, writer_bytes);
-    if (const auto refusal =
-            memoryRefusal(what, width, height, bins, estimate, residentBytes(), *available))
-        throw InputError(*refusal);
-}
-
 int runRender(const RenderCommand& cmd) {
     validateOverrides(cmd.run);
     LoadedScene scene = loadScene(cmd.scene);
@@ -120,7 +93,7 @@ int runRender(const RenderCommand& cmd) {
     checkOutputTargets(outputTargets(scene, !cmd.exr.empty(), cmd.progressive.checkpoint));
     SpectralExrWriteOptions exr_options;
     exr_options.threads = cmd.run.threads;
-    checkRenderMemory(scene, cmd.scene, spp, exr_options);
+    checkRunMemory(scene, cmd.scene, spp, &exr_options);
 
     validateProgressiveOptions(cmd.progressive);
     ProgressiveResult run = runProgressive(scene, cmd.run, cmd.progressive, scene.camera.has_value(),

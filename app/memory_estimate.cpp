@@ -4,10 +4,15 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "geometry/shape.h"
+#include "picture_io/spectral_exr.h"
+#include "scene_io/scene_loader.h"
+#include "spectral/error.h"
 #include "transport/camera_accumulator.h"
 #include "transport/scene.h"
+#include "transport/spectral_estimator.h"
 
 namespace candela {
 namespace {
@@ -67,12 +72,14 @@ std::string cgroupV2Folder() {
 }  // namespace
 
 uint64_t RenderMemoryEstimate::total() const {
-    return add(add(pixels_bytes, writer_bytes), add(geometry_bytes, fixed_bytes));
+    return add(add(add(pixels_bytes, writer_bytes), add(geometry_bytes, fixed_bytes)),
+               sensors_bytes);
 }
 
 RenderMemoryEstimate estimateRenderMemory(int width, int height, int bins,
                                           uint64_t samples_per_pixel, bool stores_bin_counts,
-                                          uint64_t triangles, uint64_t writer_bytes) {
+                                          uint64_t triangles, uint64_t writer_bytes,
+                                          uint64_t sensor_points) {
     RenderMemoryEstimate e;
     e.bytes_per_bin =
         sizeof(float) +
@@ -84,6 +91,8 @@ RenderMemoryEstimate estimateRenderMemory(int width, int height, int bins,
     e.writer_bytes = writer_bytes;
     e.geometry_bytes = mul(triangles, kGeometryBytesPerTriangle);
     e.fixed_bytes = kFixedOverheadBytes;
+    e.sensors_bytes = mul(sensor_points, add(kSensorPointBytes,
+                                             mul(kSensorBytesPerBin, static_cast<uint64_t>(bins))));
     return e;
 }
 
@@ -162,17 +171,54 @@ std::optional<std::string> memoryRefusal(const std::string& what, int width, int
     std::snprintf(size, sizeof size, "%dx%d pixels x (%llu x %d bins + %llu) bytes", width, height,
                   static_cast<unsigned long long>(estimate.bytes_per_bin), bins,
                   static_cast<unsigned long long>(kBytesPerPixelBesidesBins));
-    std::string m = what + ": the render needs about " + formatBytes(total) + " of memory (" +
-                    formatBytes(estimate.pixels_bytes) + " for " + size;
+    std::vector<std::string> terms;
+    if (width > 0 && height > 0)
+        terms.push_back(formatBytes(estimate.pixels_bytes) + " for " + size);
     if (estimate.writer_bytes)
-        m += ", " + formatBytes(estimate.writer_bytes) + " for the EXR writer";
-    m += ", " + formatBytes(estimate.geometry_bytes) + " for the geometry, " +
-         formatBytes(estimate.fixed_bytes) + " for the program";
+        terms.push_back(formatBytes(estimate.writer_bytes) + " for the EXR writer");
+    if (estimate.sensors_bytes)
+        terms.push_back(formatBytes(estimate.sensors_bytes) + " for the sensor points");
+    terms.push_back(formatBytes(estimate.geometry_bytes) + " for the geometry");
+    terms.push_back(formatBytes(estimate.fixed_bytes) + " for the program");
+    std::string m = what + ": the render needs about " + formatBytes(total) + " of memory (";
+    for (size_t i = 0; i < terms.size(); ++i) m += (i ? ", " : "") + terms[i];
     if (resident_bytes) m += "; " + formatBytes(resident_bytes) + " of it already in use";
     m += ") but only " + formatBytes(available.bytes) + " is available (" + available.source +
-         "): render fewer pixels (camera.width, camera.height) or wider bins "
-         "(outputs.spectral_bin_nm)";
+         "): render fewer pixels (camera.width, camera.height) or sensor points (grid nu, nv), "
+         "or wider bins (outputs.spectral_bin_nm)";
     return m;
+}
+
+uint64_t sensorPointCount(const std::vector<SensorSpec>& sensors) {
+    uint64_t n = 0;
+    for (const SensorSpec& s : sensors)
+        n += s.type == SensorSpec::Type::Radiance ? 1 : static_cast<uint64_t>(s.points.size());
+    return n;
+}
+
+void checkRunMemory(const LoadedScene& scene, const std::string& what, int spp,
+                    const SpectralExrWriteOptions* exr_options) {
+    const auto available = availableMemory();
+    if (!available) return;  // no /proc/meminfo: nothing to compare with
+    const int bins =
+        SpectralBinning(scene.spectral.min_nm, scene.spectral.max_nm, scene.outputs.spectral_bin_nm)
+            .count();
+    const int width = scene.camera ? scene.camera->width : 0;
+    const int height = scene.camera ? scene.camera->height : 0;
+    // The EXR holds the bins and the image's 8 planes.
+    const uint64_t writer_bytes =
+        !scene.camera || scene.outputs.exr.empty() || !exr_options
+            ? 0
+            : exrWriterBufferBytes(width, static_cast<std::size_t>(bins) + 8, *exr_options);
+    const uint64_t samples_per_pixel =
+        static_cast<uint64_t>(spp) * scene.scene->wavelengthSampler().activeLanes();
+    const RenderMemoryEstimate estimate = estimateRenderMemory(
+        width, height, bins, samples_per_pixel, scene.scene && scene.scene->terminatesLanes(),
+        scene.scene ? triangleCount(*scene.scene) : 0, writer_bytes,
+        sensorPointCount(scene.sensors));
+    if (const auto refusal =
+            memoryRefusal(what, width, height, bins, estimate, residentBytes(), *available))
+        throw InputError(*refusal);
 }
 
 }  // namespace candela

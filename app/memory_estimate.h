@@ -15,7 +15,11 @@
 //             0.5 or 2 million triangles peaks 164 MiB or 758 MiB above the same scene with 2,
 //             i.e. 345 and 398 bytes per triangle);
 //   fixed     kFixedOverheadBytes: the program, its libraries, tables and threads (an 8x8 render
-//             of a 2-triangle scene peaks at 137 MiB resident).
+//             of a 2-triangle scene peaks at 137 MiB resident);
+//   sensors   points * (kSensorPointBytes + kSensorBytesPerBin * bins): each sensor point's sums
+//             and results and its share of the sensor JSON, as a tree and as text (measured: a
+//             256 x 256 irradiance grid and no camera peaks 279 MiB above a 64 x 64 one at 47
+//             bins, 1.19 GiB at 470: 4.64 and 20.4 KiB a point, so about 2960 + 38 bins bytes).
 // Bins are SpectralBinning's count, round((max_nm - min_nm) / spectral_bin_nm), at least 1.
 //
 // Available memory is MemAvailable from /proc/meminfo (the kernel's estimate of what can be
@@ -32,22 +36,29 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace candela {
 
 class Scene;
+struct LoadedScene;
+struct SensorSpec;
+struct SpectralExrWriteOptions;
 
 inline constexpr uint64_t kGeometryBytesPerTriangle = 400;
 inline constexpr uint64_t kFixedOverheadBytes = 160ull << 20;  // 160 MiB
 // Bytes per pixel: per bin a float sum, and a count of 1, 2 or 4 bytes only where the scene
 // disperses (camera_accumulator.h), and 60 besides: 5 double totals and the film's 5 float totals.
 inline constexpr uint64_t kBytesPerPixelBesidesBins = 60;
+inline constexpr uint64_t kSensorPointBytes = 3000;
+inline constexpr uint64_t kSensorBytesPerBin = 40;
 
 struct RenderMemoryEstimate {
     uint64_t pixels_bytes = 0;
     uint64_t writer_bytes = 0;
     uint64_t geometry_bytes = 0;
     uint64_t fixed_bytes = 0;
+    uint64_t sensors_bytes = 0;
     uint64_t bytes_per_bin = 0;  // of the pixels' progressive sums
     uint64_t total() const;
 };
@@ -57,7 +68,8 @@ struct RenderMemoryEstimate {
 // Products saturate at UINT64_MAX instead of wrapping.
 RenderMemoryEstimate estimateRenderMemory(int width, int height, int bins,
                                           uint64_t samples_per_pixel, bool stores_bin_counts,
-                                          uint64_t triangles, uint64_t writer_bytes);
+                                          uint64_t triangles, uint64_t writer_bytes,
+                                          uint64_t sensor_points = 0);
 
 // Triangles of the scene's meshes and rectangles (spheres and disks are analytic: none).
 uint64_t triangleCount(const Scene& scene);
@@ -88,5 +100,13 @@ std::string formatBytes(uint64_t bytes);
 std::optional<std::string> memoryRefusal(const std::string& what, int width, int height, int bins,
                                          const RenderMemoryEstimate& estimate,
                                          uint64_t resident_bytes, const AvailableMemory& available);
+
+// Irradiance points plus radiance sensors (one point each).
+uint64_t sensorPointCount(const std::vector<SensorSpec>& sensors);
+
+// Refuses (InputError, exit 2) before any work when the camera's film, the EXR writer (with
+// exr_options; none for `measure`) and the sensors would not fit in the memory available.
+void checkRunMemory(const LoadedScene& scene, const std::string& what, int spp,
+                    const SpectralExrWriteOptions* exr_options);
 
 }  // namespace candela

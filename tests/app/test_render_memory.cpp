@@ -121,3 +121,37 @@ TEST_CASE("render refuses a camera too large for the machine: exit 2, nothing wr
     CHECK(r.out.empty());
     CHECK(listing(dir.work) == before);  // no EXR, PNG, sensor JSON, nor a temporary
 }
+
+TEST_CASE("the sensor points' memory: points x (3000 + 40 bins) bytes", "[app]") {
+    // 2960 + 38 bins bytes measured per point (memory_estimate.h), rounded up.
+    const RenderMemoryEstimate e = estimateRenderMemory(0, 0, 47, 64, false, 0, 0, 1000);
+    CHECK(e.sensors_bytes == 1000ull * (3000 + 40 * 47));
+    CHECK(e.pixels_bytes == 0);
+    CHECK(e.total() == e.sensors_bytes + kFixedOverheadBytes);
+}
+
+TEST_CASE("render and measure refuse a sensor grid too large for the machine: exit 2", "[app]") {
+    // 4096 x 4096 points (the largest grid the loader takes) at 1 nm: 1.68e7 x (3000 + 40 x 470)
+    // = 366 GB. A 512 x 512 grid at 10 nm already took 1.2 GB; this one grew until it was killed.
+    TempDir dir;
+    std::ifstream in(fixture("tiny.json"));
+    nlohmann::json scene = nlohmann::json::parse(in);
+    scene.erase("camera");
+    scene["sensors"][0]["grid"]["nu"] = 4096;
+    scene["sensors"][0]["grid"]["nv"] = 4096;
+    scene["outputs"]["spectral_bin_nm"] = 1;
+    std::ofstream(dir.work / "grid.json") << scene.dump(2);
+    fs::copy_file(fixture("quad.obj"), dir.work / "quad.obj");
+    const auto before = listing(dir.work);
+    for (const char* command : {"render grid.json --quiet", "measure grid.json"}) {
+        INFO(command);
+        const Run r = cli(command, dir);
+        INFO(r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(lineCount(r.err) == 1);
+        CHECK_THAT(r.err, Contains("grid.json") && Contains("366 GB for the sensor points") &&
+                              Contains("grid nu, nv"));
+        CHECK(r.out.empty());
+        CHECK(listing(dir.work) == before);
+    }
+}
