@@ -1,6 +1,7 @@
 #include "scene_io/json_document.h"
 
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 
@@ -112,8 +113,11 @@ class JsonParser {
         const std::string text = s_.substr(start, pos_ - start);
         char* end = nullptr;
         if (!is_float) {
+            // Beyond a long long, strtoll saturates (18446744073709551615 read as 2^63 - 1 and
+            // was reported so): such integers are kept as the double nearest them.
+            errno = 0;
             const long long v = std::strtoll(text.c_str(), &end, 10);
-            if (end == text.c_str() + text.size() && text != "-") return v;
+            if (end == text.c_str() + text.size() && text != "-" && errno != ERANGE) return v;
         }
         const double d = std::strtod(text.c_str(), &end);
         if (text.empty() || end != text.c_str() + text.size())

@@ -32,8 +32,14 @@ const std::vector<std::string>& namedSpectrumList() {
 }
 
 Spectrum namedSpectrum(std::string_view name) {
-    if (name.rfind("blackbody:", 0) == 0)
-        return Spectrum::blackbody(parseTemperature(name.substr(10), name));
+    if (name.rfind("blackbody:", 0) == 0) {
+        const double t = parseTemperature(name.substr(10), name);
+        try {
+            return Spectrum::blackbody(t);
+        } catch (const InputError& e) {  // named, as daylight's errors are
+            throw InputError("spectrum '" + std::string(name) + "': " + e.what());
+        }
+    }
     if (name.rfind("daylight:", 0) == 0) {
         const double t = parseTemperature(name.substr(9), name);
         try {

@@ -162,7 +162,7 @@ Spectrum Spectrum::piecewiseLinearClamped(std::vector<double> nm, std::vector<do
 
 Spectrum Spectrum::blackbody(double temperature_K) {
     if (!(temperature_K > 0) || !std::isfinite(temperature_K))
-        throw InputError("blackbody temperature must be positive, got " +
+        throw InputError("blackbody temperature must be positive and finite, got " +
                          std::to_string(temperature_K) + " K");
     return Spectrum(std::make_shared<BlackbodyFunction>(temperature_K));
 }

@@ -123,6 +123,18 @@ TEST_CASE("spectral bins narrower than 10 000 to the range are refused, never wr
     CHECK(s.outputs.spectral_bin_nm == 0.047);
 }
 
+TEST_CASE("integers beyond 64 bits are reported as written and not as 2^63 - 1", "[io]") {
+    // strtoll saturated 18446744073709551615 to 9223372036854775807, which the message showed.
+    CHECK_THROWS_WITH(
+        loadSceneFromText(scene("\"render\": {\"seed\": 18446744073709551615}"), "seed.json", "."),
+        Contains("seed.json:4: render.seed") && Contains("1.8446744073709552e+19"));
+    CHECK_THROWS_WITH(
+        loadSceneFromText(scene(R"("lights": [{"type": "dome", "spectrum": "blackbody:inf",
+            "radiance": {"value": 1, "unit": "W/m2/sr"}}])"),
+                          "bb.json", "."),
+        Contains("lights[0].spectrum") && Contains("'blackbody:inf'") && Contains("finite"));
+}
+
 TEST_CASE("bad scene input names the file, the line and the key path", "[io]") {
     struct Case {
         const char* what;
