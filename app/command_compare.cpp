@@ -151,6 +151,10 @@ int runCompare(const CompareCommand& cmd) {
     const LoadedScene original = loadScene(cmd.scene);
     if (original.sensors.empty() && !original.camera)
         throw InputError(cmd.scene + ": the scene has neither sensors nor a camera to compare");
+    // Without a light there is no spectrum to replace (every ratio came out null, exit 0).
+    if (original.scene->lights().empty() && original.scene->domes().empty() &&
+        original.scene->environments().empty())
+        throw InputError(cmd.scene + ": the scene has no lights whose spectrum could be replaced");
 
     // Every spectrum's scene is loaded once first (and dropped: one scene in memory at a time),
     // so one that cannot be scaled (no visible light at equal lm) is refused before any run, and

@@ -1,5 +1,6 @@
 #include "spectral/csv_spectrum.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -24,6 +25,9 @@ Spectrum spectrumFromCsvFile(const std::string& path, bool reject_negative) {
     if (nm.size() < 2) throw InputError(path + ": needs at least two rows (nm, value)");
     for (size_t i = 0; i < nm.size(); ++i) {
         const std::string where = path + ":" + std::to_string(t.row_line[i]) + ": ";
+        // Named by its line here (the table's own check knows only an index).
+        if (!std::isfinite(nm[i]) || !std::isfinite(value[i]))
+            throw InputError(where + "a value that is not a finite number");
         if (i > 0 && !(nm[i] > nm[i - 1])) {
             std::ostringstream s;
             s << where << "wavelengths must strictly increase, but " << nm[i] << " nm follows "

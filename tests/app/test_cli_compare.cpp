@@ -386,6 +386,10 @@ TEST_CASE("compare refuses a spectrum it cannot scale or a picture name twice, w
 TEST_CASE("compare bad input: exit 2, one message naming the problem, nothing written", "[io]") {
     TempDir dir;
     writeScene(dir, pointLightScene());
+    // A scene without lights: nothing to replace (its ratios were null, exit 0).
+    json dark = pointLightScene();
+    dark.erase("lights");
+    writeScene(dir, dark, "dark.json");
     struct Case {
         std::string args;
         std::vector<std::string> messages;
@@ -399,6 +403,7 @@ TEST_CASE("compare bad input: exit 2, one message naming the problem, nothing wr
         {"compare scene.json", {"--spectra"}},
         {"compare scene.json --json --equal lm", {"--spectra"}},
         {"compare nowhere.json --spectra A,D65", {"nowhere.json"}},
+        {"compare dark.json --spectra A,D65", {"dark.json", "no lights"}},
     };
     const std::set<std::string> before = listing(dir.work);
     for (const Case& c : cases) {

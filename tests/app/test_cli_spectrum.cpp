@@ -374,3 +374,14 @@ TEST_CASE("candela spectrum takes a number as a constant spectrum as a scene doe
         CHECK_THAT(r.err, Contains("positive finite number"));
     }
 }
+
+TEST_CASE("a CSV value that is not finite exits 2 naming file and line", "[io]") {
+    // It was "non-finite entry at index 1": a 0-based index and no line.
+    TempDir dir;
+    const fs::path csv = dir.work / "nan.csv";
+    std::ofstream(csv) << "# nm, value\n400, 0.1\n500, nan\n600, 0.3\n";
+    const Run r = cli("spectrum " + quote(csv.string()), dir);
+    CHECK(r.exit_code == 2);
+    CHECK(lineCount(r.err) == 1);
+    CHECK_THAT(r.err, Contains("nan.csv:3: a value that is not a finite number"));
+}
