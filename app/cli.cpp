@@ -91,7 +91,7 @@ int runCandela(int argc, char** argv) {
     // a value, flags aside.
     for (CLI::App* sub : app.get_subcommands({}))
         for (CLI::Option* option : sub->get_options())
-            if (option->get_expected_min() > 0 && !option->get_positional())
+            if (option->get_expected_min() > 0)
                 option->check(
                     [](const std::string& text) {
                         return text.empty() ? std::string("an empty value is not allowed")

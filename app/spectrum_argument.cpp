@@ -31,8 +31,7 @@ bool parseWholeNumber(const std::string& spec, double* value) {
 }  // namespace
 
 Spectrum spectrumFromArgument(const std::string& spec) {
-    if (std::filesystem::is_regular_file(spec) || std::filesystem::is_directory(spec) ||
-        looksLikePath(spec))
+    if (std::filesystem::is_regular_file(spec) || looksLikePath(spec))
         return spectrumFromCsvFile(spec, true);  // which says what is wrong with a bad path
     double value = 0;
     if (parseWholeNumber(spec, &value)) {
@@ -41,7 +40,15 @@ Spectrum spectrumFromArgument(const std::string& spec) {
                              "': a constant spectrum must be a positive finite number");
         return Spectrum::constant(value);
     }
-    return namedSpectrum(spec);
+    try {
+        return namedSpectrum(spec);
+    } catch (const InputError&) {
+        // A folder of that name does not shadow a spectrum name (a folder "A" beside the user),
+        // but one given for a file is named as a folder.
+        if (std::filesystem::is_directory(spec))
+            throw InputError(spec + ": is a folder, not a spectrum file");
+        throw;
+    }
 }
 
 }  // namespace candela

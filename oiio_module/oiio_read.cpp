@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <new>
 #include <stdexcept>
@@ -67,8 +68,15 @@ ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
     if (!proxy && std::string(in->format_name()) == "pnm") {
         std::error_code ec;
         const auto file_bytes = std::filesystem::file_size(path, ec);
-        const double needed = static_cast<double>(spec.width) * spec.height * spec.nchannels *
-                              static_cast<double>(spec.format.size());
+        // Bits per sample as stored: a binary PBM (P4) holds a bit a pixel, rows byte-padded.
+        // (OpenImageIO 2.4's PNM reader stores it as a float, which get_int_attribute does not
+        // read.)
+        const OIIO::ParamValue* bits_attribute = spec.find_attribute("oiio:BitsPerSample");
+        const double stored_bits = bits_attribute ? bits_attribute->get_float() : 0.0;
+        const double bits = stored_bits >= 1 ? stored_bits : spec.format.size() * 8.0;
+        const double row_bytes =
+            std::ceil(static_cast<double>(spec.width) * spec.nchannels * bits / 8.0);
+        const double needed = row_bytes * spec.height;
         if (!ec && needed > static_cast<double>(file_bytes))
             throw ReadError(path + ": truncated: its header claims " + std::to_string(spec.width) +
                             " x " + std::to_string(spec.height) + " pixels of " +
@@ -131,7 +139,11 @@ ImageFile readImage(const std::string& path, OIIO::Filesystem::IOProxy* proxy) {
     }
     // A reader that filled in what it could not read (a truncated JPEG comes back grey below
     // the cut, read_image true) leaves its complaint: a damaged file is bad input, not a texture.
-    if (const std::string damage = in->geterror(); !damage.empty())
+    // Only a file cut short is refused: readers also queue warnings about data they could read
+    // ("Corrupt JPEG data: 2 extraneous bytes before marker", common in cameras' JPEGs).
+    if (const std::string damage = in->geterror();
+        damage.find("Premature end of") != std::string::npos ||
+        damage.find("hit end of file") != std::string::npos)
         throw ReadError(path + ": damaged image: " + oneLine(damage));
     in->close();
     for (std::size_t p = 0; p < static_cast<std::size_t>(img.width) * img.height; ++p) {

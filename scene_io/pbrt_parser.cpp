@@ -152,6 +152,14 @@ class Parser {
                 } else if (a == 'P') {
                     while (i < tokens.size() && tokens[i].kind != PbrtToken::Kind::Word)
                         st.params.push_back(param(tokens, i, end_loc));
+                    // A parameter given twice: the last one holds, as in pbrt-v4 (which
+                    // reports the first as shadowed, "that's fine").
+                    for (size_t k = st.params.size(); k-- > 0;)
+                        for (size_t later = k + 1; later < st.params.size(); ++later)
+                            if (st.params[later].name == st.params[k].name) {
+                                st.params.erase(st.params.begin() + static_cast<long>(k));
+                                break;
+                            }
                 }
             }
             if (st.keyword == "Include" || st.keyword == "Import") {

@@ -51,17 +51,19 @@ PbrtImport Converter::run(const std::vector<PbrtStatement>& statements) {
 }
 
 // pbrt-v4's two blocks (its VERIFY_OPTIONS and VERIFY_WORLD): rendering options before
-// WorldBegin, the scene after it. A Camera after WorldBegin was taken as at the origin, a Shape
-// before it was placed through the camera's matrix, both in silence.
+// WorldBegin, the scene after it (Attribute, ColorSpace, Option and media go anywhere). A Camera
+// after WorldBegin was taken as at the origin, a Shape before it was placed through the camera's
+// matrix, both in silence.
 void Converter::blockRules(const PbrtStatement& st) {
     static const std::set<std::string> options_only = {"Camera",     "Film",          "Sampler",
                                                        "Integrator", "PixelFilter",   "Accelerator",
                                                        "WorldBegin", "TransformTimes"};
     static const std::set<std::string> world_only = {
-        "AttributeBegin", "AttributeEnd",      "Attribute",   "Shape",
-        "LightSource",    "AreaLightSource",   "Material",    "MakeNamedMaterial",
-        "NamedMaterial",  "Texture",           "ObjectBegin", "ObjectEnd",
-        "ObjectInstance", "ReverseOrientation"};
+        "AttributeBegin",    "AttributeEnd",    "Shape",
+        "LightSource",       "AreaLightSource", "Material",
+        "MakeNamedMaterial", "NamedMaterial",   "Texture",
+        "ObjectBegin",       "ObjectEnd",       "ObjectInstance",
+        "ReverseOrientation"};
     const std::string& k = st.keyword;
     if (world_ && options_only.count(k))
         fail(st.loc, k == "WorldBegin" ? std::string("a second WorldBegin")
@@ -69,12 +71,6 @@ void Converter::blockRules(const PbrtStatement& st) {
                                              "only before it)");
     if (!world_ && world_only.count(k))
         fail(st.loc, k + " before WorldBegin (pbrt-v4 takes the scene only after it)");
-    // pbrt-v4: "parameter redefined".
-    for (size_t i = 0; i < st.params.size(); ++i)
-        for (size_t j = 0; j < i; ++j)
-            if (st.params[i].name == st.params[j].name)
-                fail(st.params[i].loc, k + ": parameter \"" + st.params[i].name +
-                                           "\" given twice (pbrt-v4 refuses it as redefined)");
 }
 
 void Converter::statement(const PbrtStatement& st) {

@@ -83,11 +83,11 @@ CsvTable parseCsv(std::string_view text, const std::string& source) {
         bool numeric = true;
         for (size_t i = 0; i < fields.size(); ++i)
             numeric = numeric && parseNumber(fields[i], values[i]);
-        bool any_starts_numeric = false;
-        for (auto f : fields) any_starts_numeric = any_starts_numeric || startsLikeNumber(f);
         if (first_content) {
             first_content = false;
-            if (!numeric && !any_starts_numeric) {  // header row: names, no number in sight
+            // A header names its columns ("nm, 3000K" too); a first field that starts like a
+            // number ("400;1", "400, x") begins a data row, bad or not.
+            if (!numeric && !fields.empty() && !startsLikeNumber(fields[0])) {  // header row
                 for (auto f : fields) table.column_names.emplace_back(f);
                 table.columns.resize(fields.size());
                 continue;

@@ -14,8 +14,7 @@ void requireInputFile(const std::string& path, const std::string& kind) {
         !kind.empty() && std::string("aeiouAEIOU").find(kind[0]) != std::string::npos;
     const std::string a_kind = (vowel ? "an " : "a ") + kind;
     if (std::filesystem::is_directory(st)) throw InputError(path + ": is a folder, not " + a_kind);
-    if (std::filesystem::exists(st))
-        throw InputError(path + ": is not a regular file, so not " + a_kind);
+    if (std::filesystem::exists(st)) return;  // a pipe (render <(...)) is read as a file is
     throw InputError(path + ": no such " + kind);
 }
 

@@ -1,6 +1,7 @@
-// The check every reader makes before it opens a file it was given: that the path names a
-// regular file (or a link to one). One message for each way it does not, so that a folder given
-// by mistake is not reported as missing, nor read as an empty or unparsable file.
+// The check every reader makes before it opens a file it was given: that the path names a file
+// (or a pipe), not a folder or nothing; a link counts as what it points to. One message for each
+// way it does not, so that a folder given by mistake is not reported as missing, nor read as an
+// empty or unparsable file.
 #pragma once
 
 #include <string>
@@ -8,7 +9,7 @@
 namespace candela {
 
 // Throws InputError "<path>: no such <kind>" or "<path>: is a folder, not a <kind>" (kind, e.g.
-// "scene file", "mesh file") unless `path` names a regular file.
+// "scene file", "mesh file"); anything else that exists (a file, a pipe) is left to the reader.
 void requireInputFile(const std::string& path, const std::string& kind);
 
 }  // namespace candela

@@ -839,14 +839,23 @@ TEST_CASE("render refuses a device as an output and empty option values: exit 2"
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("--checkpoint: /dev/null is not a regular file"));
     // A number that is not finite, and a checkpoint interval without a checkpoint (ignored).
-    for (const char* args : {"--time-limit inf", "--checkpoint-every 5"}) {
-        INFO(args);
-        r = cli(std::string("render tiny.json --quiet ") + args, dir);
+    struct Refusal {
+        const char* args;
+        const char* message;
+    };
+    for (const Refusal& c : {Refusal{"--time-limit inf", "--time-limit: must be a finite number"},
+                             Refusal{"--checkpoint-every 5", "requires --checkpoint"}}) {
+        INFO(c.args);
+        r = cli(std::string("render tiny.json --quiet ") + c.args, dir);
         INFO(r.err);
         CHECK(r.exit_code == 2);
         CHECK(lineCount(r.err) == 1);
-        CHECK_THAT(r.err, Contains("must be a finite number") || Contains("requires --checkpoint"));
+        CHECK_THAT(r.err, Contains(c.message));
     }
+    // An empty scene name is named as such (it was ": no such scene file").
+    r = cli("render ''", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("SCENE: an empty value is not allowed"));
     for (const char* args : {"-o ''", "--checkpoint ''", "--resume ''"}) {
         INFO(args);
         r = cli(std::string("render tiny.json --quiet ") + args, dir);

@@ -366,6 +366,12 @@ TEST_CASE("candela spectrum takes a number as a constant spectrum as a scene doe
         CHECK(j["xy"][0].get<double>() == Approx(1.0 / 3).margin(5e-5));
         CHECK(j["xy"][1].get<double>() == Approx(1.0 / 3).margin(5e-5));
     }
+    // A folder of the same name beside the user does not shadow a name or a number.
+    fs::create_directories(dir.work / "A");
+    fs::create_directories(dir.work / "1");
+    CHECK(spectrumJson("A", dir)["cct_K"].get<double>() == Approx(2856).margin(1));
+    CHECK(spectrumJson("1", dir)["luminous_efficacy_lm_W"].get<double>() ==
+          Approx(expected).epsilon(1e-6));
     for (const char* bad : {"0", "-1", "nan", "inf"}) {
         INFO(bad);
         const Run r = cli(std::string("spectrum -- ") + bad, dir);

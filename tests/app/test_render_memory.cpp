@@ -131,15 +131,16 @@ TEST_CASE("the sensor points' memory: points x (3000 + 40 bins) bytes", "[app]")
 }
 
 TEST_CASE("render and measure refuse a sensor grid too large for the machine: exit 2", "[app]") {
-    // 4096 x 4096 points (the largest grid the loader takes) at 1 nm: 1.68e7 x (3000 + 40 x 470)
-    // = 366 GB. A 512 x 512 grid at 10 nm already took 1.2 GB; this one grew until it was killed.
+    // 4096 x 4096 points (the largest grid the loader takes) at the narrowest bins, 10 000:
+    // 1.68e7 x (3000 + 40 x 10 000) = 6.76 TB, beyond any machine CI runs on. (At 10 nm a
+    // 512 x 512 grid took 1.2 GB, and a 4096 x 4096 one grew until it was killed.)
     TempDir dir;
     std::ifstream in(fixture("tiny.json"));
     nlohmann::json scene = nlohmann::json::parse(in);
     scene.erase("camera");
     scene["sensors"][0]["grid"]["nu"] = 4096;
     scene["sensors"][0]["grid"]["nv"] = 4096;
-    scene["outputs"]["spectral_bin_nm"] = 1;
+    scene["outputs"]["spectral_bin_nm"] = 0.047;
     std::ofstream(dir.work / "grid.json") << scene.dump(2);
     fs::copy_file(fixture("quad.obj"), dir.work / "quad.obj");
     const auto before = listing(dir.work);
@@ -149,7 +150,7 @@ TEST_CASE("render and measure refuse a sensor grid too large for the machine: ex
         INFO(r.err);
         CHECK(r.exit_code == 2);
         CHECK(lineCount(r.err) == 1);
-        CHECK_THAT(r.err, Contains("grid.json") && Contains("366 GB for the sensor points") &&
+        CHECK_THAT(r.err, Contains("grid.json") && Contains("6.76 TB for the sensor points") &&
                               Contains("grid nu, nv"));
         CHECK(r.out.empty());
         CHECK(listing(dir.work) == before);

@@ -152,6 +152,27 @@ TEST_CASE("a truncated texture is bad input in one line, never a part-grey textu
     requireLoadError(domeScene(R"({"texture": ")" + jpeg + R"(", "encoding": "sRGB"})"),
                      {"texture.json:2", "materials.tex.albedo.texture", "cut_checker64.jpg",
                       "damaged image", "Premature end of JPEG file"});
+    // A warning about data that could be read is no damage: two stray bytes before a marker
+    // (common in cameras' JPEGs; oiiotool converts such a file with exit 0).
+    {
+        std::ifstream in(std::string(CANDELA_TEST_DATA_DIR "/scene_io/checker64.jpg"),
+                         std::ios::binary);
+        std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::size_t dht = data.find("\xFF\xC4");
+        REQUIRE(dht != std::string::npos);
+        data.insert(dht, std::string(2, '\0'));
+        const fs::path stray = dir / "stray_bytes.jpg";
+        std::ofstream(stray, std::ios::binary) << data;
+        CHECK_NOTHROW(
+            load(domeScene(R"({"texture": ")" + stray.string() + R"(", "encoding": "sRGB"})")));
+    }
+    // A binary PBM (P4) holds a bit a pixel: 64 x 64 in 512 bytes is whole, not truncated.
+    {
+        const fs::path pbm = dir / "bits.pbm";
+        std::ofstream(pbm, std::ios::binary) << "P4\n64 64\n" << std::string(512, '\x55');
+        CHECK_NOTHROW(
+            load(domeScene(R"({"texture": ")" + pbm.string() + R"(", "encoding": "linear"})")));
+    }
     const std::string png = cut("checker64.png", 120);
     try {
         load(domeScene(R"({"texture": ")" + png + R"(", "encoding": "sRGB"})"));

@@ -295,8 +295,6 @@ TEST_CASE("pbrt import: malformed input is an InputError naming the file and lin
         {"Shape \"sphere\"\n", "test.pbrt:1: Shape before WorldBegin"},
         {"LookAt 0 0 5 0 0 0 0 1 0\n", "test.pbrt:1: the file ends without WorldBegin"},
         {"# nothing but a comment\n", "test.pbrt:1: no pbrt-v4 statement"},
-        {"WorldBegin\nShape \"sphere\" \"float radius\" 1\n  \"float radius\" 2\n",
-         "test.pbrt:3: Shape: parameter \"radius\" given twice"},
         {"WorldBegin\nShape \"plymesh\" \"string filename\" \".\"\n",
          "test.pbrt:2: Shape \"plymesh\": \".\" is a folder, not a mesh file"},
         {"WorldBegin\nShape \"sphere\" \"float radius\" nan\n",
@@ -308,6 +306,12 @@ TEST_CASE("pbrt import: malformed input is an InputError naming the file and lin
         CHECK(e.rfind(c.starts, 0) == 0);
         INFO(e);
     }
+    // What pbrt-v4 allows stays allowed: Attribute before WorldBegin, and a parameter given
+    // twice, the last holding (pbrt-v4 reports the first as shadowed, "that's fine").
+    const PbrtImport twice = importText(
+        "Attribute \"shape\" \"float radius\" 0.5\nWorldBegin\nShape \"sphere\" \"float radius\" 1 "
+        "\"float radius\" 2\n");
+    CHECK(twice.scene["shapes"][0]["radius"].get<double>() == 2);
     // A NUL byte is named by its code: printed raw, it cut the message short.
     const std::string nul = errorOf([&] { importText(std::string("WorldBegin\nSha\0pe\n", 16)); });
     CHECK(nul == "test.pbrt:2: unexpected byte 0x00 (not pbrt-v4 text)");
@@ -333,8 +337,8 @@ TEST_CASE("pbrt import: Include nested beyond 64 files is refused naming the fil
     }
     std::ofstream(tmp / name(files)) << "Shape \"sphere\"\n";
     const std::string e = errorOf([&] { loadScene((tmp / "i0.pbrt").string()); });
-    CHECK(e.find("i63.pbrt:2: Include nested deeper than 64 files") != std::string::npos);
     INFO(e);
+    CHECK(e.find("i63.pbrt:2: Include nested deeper than 64 files") != std::string::npos);
     // 64 deep is fine.
     std::ofstream(tmp / "i63.pbrt") << "Shape \"sphere\"\n";
     CHECK(loadScene((tmp / "i0.pbrt").string()).scene != nullptr);

@@ -57,7 +57,10 @@ TEST_CASE("a first CSV line that starts with a number is data and never a header
     CHECK_THROWS_WITH(parseCsv("400, x\n500, 2\n", "half.csv"),
                       Contains("half.csv:1") && Contains("not a number in '400, x'"));
     CHECK_THROWS_WITH(parseCsv("-.5 a\n", "neg.csv"), Contains("neg.csv:1"));
-    // Names are a header, whatever follows.
+    // Names are a header, digits inside them or not (LED data sheets: "nm, 3000K").
+    const CsvTable led = parseCsv("nm, 3000K\n400, 1\n500, 2\n", "led.csv");
+    REQUIRE(led.column_names.size() == 2);
+    CHECK(led.column_names[1] == "3000K");
     const CsvTable named = parseCsv("wavelength_nm, value\n400, 1\n500, 2\n", "named.csv");
     REQUIRE(named.column_names.size() == 2);
     CHECK(named.column_names[1] == "value");
