@@ -90,7 +90,7 @@ int runCandela(int argc, char** argv) {
     // `--ocio-config ""` fell back to the default config): refused for every option that takes
     // a value, flags aside.
     for (CLI::App* sub : app.get_subcommands({}))
-        for (CLI::Option* option : sub->get_options())
+        for (CLI::Option* option : sub->get_options()) {
             if (option->get_expected_min() > 0)
                 option->check(
                     [](const std::string& text) {
@@ -98,10 +98,9 @@ int runCandela(int argc, char** argv) {
                                             : std::string();
                     },
                     "", "nonempty");
-    // And every number an option takes is finite (`convert --exposure nan` wrote NaN pixels,
-    // `--time-limit inf` was taken as no limit).
-    for (CLI::App* sub : app.get_subcommands({}))
-        for (CLI::Option* option : sub->get_options())
+            // And every number an option takes is finite (`convert --exposure nan` wrote NaN
+            // pixels,
+            // `--time-limit inf` was taken as no limit).
             if (option->get_type_name().rfind("FLOAT", 0) == 0)
                 option->check(
                     [](const std::string& text) {
@@ -112,6 +111,7 @@ int runCandela(int argc, char** argv) {
                                    : std::string();
                     },
                     "", "finite");
+        }
 
     try {
         app.parse(argc, argv);

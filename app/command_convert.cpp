@@ -44,13 +44,6 @@ struct ConvertCommand {
     double max = 0.0, min = 0.0;
 };
 
-std::string extensionOf(const std::string& path) {
-    std::string e = std::filesystem::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(),
-                   [](unsigned char ch) { return std::tolower(ch); });
-    return e;
-}
-
 // What the output file records about where it came from (the input's own strings, less those
 // describing its spectral layout, its bins' estimator and its XYZ planes, which the output does
 // not have: an XYZ output under the 1964 observer kept the input's "CIE 1931" XYZDefinition).
@@ -113,7 +106,7 @@ int runLuxMap(const ConvertCommand& cmd) {
                          "melanopic_edi, ppfd or scotopic");
     const GridQuantity& quantity =
         cmd.quantity.empty() ? kGridQuantities[0] : *gridQuantity(cmd.quantity);
-    if (extensionOf(cmd.output) != ".png")
+    if (lowerExtension(cmd.output) != ".png")
         throw InputError(cmd.output + ": --to falsecolor writes a PNG; give -o NAME.png");
     std::ifstream in(cmd.input);
     if (!in) throw InputError(cmd.input + ": cannot open");
@@ -163,7 +156,7 @@ int runConvert(const ConvertCommand& cmd) {
                          "\" (known: " + knownQuantities() + ")");
     // An output nowhere to go is a bad -o (exit 2), checked as render's outputs are.
     checkOutputTargets({{cmd.output, "-o"}});
-    if (extensionOf(cmd.input) == ".json") return runLuxMap(cmd);
+    if (lowerExtension(cmd.input) == ".json") return runLuxMap(cmd);
     // A spectral EXR holds radiance (S0, W/m2/sr/nm): its photometric map is luminance. Illuminance
     // and irradiance maps (and the section 6 quantities) come from sensor grids (a sensor JSON),
     // never from a camera image.
@@ -171,7 +164,7 @@ int runConvert(const ConvertCommand& cmd) {
         throw InputError(
             "--quantity " + cmd.quantity + " maps a sensor grid: give the sensor JSON " +
             "(e.g. out.sensors.json) as IN; a spectral EXR holds radiance, mapped as luminance");
-    const std::string ext = extensionOf(cmd.output);
+    const std::string ext = lowerExtension(cmd.output);
     const bool png = ext == ".png";
     if (!png && ext != ".exr") throw InputError(cmd.output + ": -o must end in .exr or .png");
     if (png && cmd.to != "rgb" && cmd.to != "falsecolor")

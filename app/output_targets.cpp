@@ -8,25 +8,19 @@
 #include "spectral/error.h"
 
 namespace candela {
-namespace {
-
-bool endsWithNoCase(const std::string& s, const std::string& end) {
-    return s.size() >= end.size() &&
-           std::equal(end.begin(), end.end(), s.end() - static_cast<std::ptrdiff_t>(end.size()),
-                      [](char a, char b) {
-                          return std::tolower(static_cast<unsigned char>(a)) ==
-                                 std::tolower(static_cast<unsigned char>(b));
-                      });
+std::string lowerExtension(const std::string& path) {
+    std::string e = std::filesystem::path(path).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    return e;
 }
-
-}  // namespace
 
 void checkOutputTargets(const std::vector<OutputTarget>& targets) {
     namespace fs = std::filesystem;
     std::vector<std::pair<fs::path, const OutputTarget*>> seen;
     for (const OutputTarget& t : targets) {
         if (t.path.empty()) throw InputError(t.where + ": no file name given");
-        if (!t.extension.empty() && !endsWithNoCase(t.path, t.extension))
+        if (!t.extension.empty() && lowerExtension(t.path) != t.extension)
             throw InputError(t.where + ": " + t.path + " must end in " + t.extension +
                              " (the file is written in that format)");
         const fs::path file = fs::absolute(t.path);

@@ -13,9 +13,13 @@ namespace candela {
 // A file to write and where it was named ("scene.json:12: outputs.png", "-o", "--checkpoint").
 struct OutputTarget {
     std::string path, where;
-    // The file name's required ending, compared without case (".exr", ".png"), or empty for any.
+    // The file name's required extension, compared without case (".exr", ".png"), or empty for
+    // any.
     std::string extension = {};
 };
+
+// The file name's extension in lower case with its dot (".exr"), "" if none.
+std::string lowerExtension(const std::string& path);
 
 // InputError naming the target's `where` for the first problem found.
 void checkOutputTargets(const std::vector<OutputTarget>& targets);
