@@ -11,8 +11,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
+#include <string>
 
 #include "app/commands.h"
 #include "app/output_targets.h"
@@ -42,7 +46,39 @@ struct ConvertCommand {
     // Default (empty): luminance for an EXR, illuminance for a sensor JSON.
     std::string quantity;
     double max = 0.0, min = 0.0;
+    std::set<std::string> given;  // the options on the command line, by their long name
 };
+
+// Options that did nothing for this input and --to are named on stderr, not silently dropped
+// (`--illuminant A` on an emissive image, `--exposure 2` with --to xyz). A warning, not an error:
+// SPEC.md lists --illuminant, --observer and --ocio-config for every conversion.
+// `kind`: "emissive", "reflective" or "sensor JSON".
+void warnIgnoredOptions(const ConvertCommand& cmd, const std::string& kind, bool png) {
+    const bool json = kind == "sensor JSON", falsecolor = cmd.to == "falsecolor";
+    const bool rgb = cmd.to == "rgb", colour = rgb || cmd.to == "xyz" || cmd.to == "lab";
+    auto warn = [&](const char* option, bool applies, const std::string& why) {
+        if (cmd.given.count(option) && !applies)
+            std::cerr << "candela: warning: " << option << " is ignored: " << why << "\n";
+    };
+    const std::string here = json ? "a sensor JSON input" : "--to " + cmd.to;
+    warn("--illuminant", kind == "reflective",
+         json || kind == "emissive" ? "it applies to reflective (T) images; " + cmd.input + " is " +
+                                          (json ? "a sensor JSON" : "emissive (S0)")
+                                    : "not used by " + here);
+    warn("--observer", !json && colour,
+         "luminance and lux use V(lambda) (CIE 1924) whatever the observer; only xyz, lab "
+         "and rgb use it");
+    warn("--ocio-config", !json && rgb, "only --to rgb uses OCIO");
+    warn("--exposure", !json && rgb, "it applies to --to rgb, not " + here);
+    warn("--colorspace", !json && rgb && !png, "it applies to --to rgb with an EXR output");
+    warn("--display", !json && rgb && png, "it applies to --to rgb with a PNG output");
+    warn("--view", !json && rgb && png, "it applies to --to rgb with a PNG output");
+    for (const char* o : {"--scale", "--max", "--min"})
+        warn(o, falsecolor, "it applies to --to falsecolor, not " + here);
+    warn("--quantity", falsecolor, "it applies to --to falsecolor, not " + here);
+    warn("--sensor", json, "it picks a grid of a sensor JSON input; " + cmd.input + " is an EXR");
+    warn("--layer", !json, "a sensor JSON has no emissive or reflective layers");
+}
 
 // What the output file records about where it came from (the input's own strings, less those
 // describing its spectral layout, its bins' estimator and its XYZ planes, which the output does
@@ -156,7 +192,11 @@ int runConvert(const ConvertCommand& cmd) {
                          "\" (known: " + knownQuantities() + ")");
     // An output nowhere to go is a bad -o (exit 2), checked as render's outputs are.
     checkOutputTargets({{cmd.output, "-o"}});
-    if (lowerExtension(cmd.input) == ".json") return runLuxMap(cmd);
+    if (lowerExtension(cmd.input) == ".json") {
+        const int rc = runLuxMap(cmd);
+        warnIgnoredOptions(cmd, "sensor JSON", lowerExtension(cmd.output) == ".png");
+        return rc;
+    }
     // A spectral EXR holds radiance (S0, W/m2/sr/nm): its photometric map is luminance. Illuminance
     // and irradiance maps (and the section 6 quantities) come from sensor grids (a sensor JSON),
     // never from a camera image.
@@ -346,6 +386,8 @@ int runConvert(const ConvertCommand& cmd) {
         fo.unit = "cd/m2";  // EXR input is radiance (illuminance maps come from sensor JSON)
         writePng(cmd.output, renderFalseColor(values, img.width(), img.height(), fo));
     }
+    // After the output is written: a conversion refused for other reasons names those alone.
+    warnIgnoredOptions(cmd, reflective ? "reflective" : "emissive", png);
     return 0;
 }
 
@@ -398,7 +440,12 @@ CommandRunner registerConvertCommand(CLI::App& app) {
     sub->add_option("--layer", cmd->layer,
                     "emissive or reflective, for files holding both S0 and T channels")
         ->check(CLI::IsMember({"emissive", "reflective"}));
-    return [cmd] { return runConvert(*cmd); };
+    return [cmd, sub] {
+        for (const CLI::Option* o : sub->get_options())
+            if (o->count() > 0 && !o->get_lnames().empty())
+                cmd->given.insert("--" + o->get_lnames().front());
+        return runConvert(*cmd);
+    };
 }
 
 }  // namespace candela

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -220,6 +221,48 @@ TEST_CASE("rgb and falsecolor pictures are written", "[io]") {
     CHECK(runCli("convert " + q(in) + " --to falsecolor --quantity illuminance -o " + q(lx)).code ==
           2);
     CHECK_FALSE(fs::exists(lx));
+}
+
+TEST_CASE("options the conversion does not use are named in a warning and change nothing", "[io]") {
+    const fs::path in = scratch("ignored_in.exr");
+    writeSpectralExr(in.string(), binned(d65At100Nits(), SpectralKind::Emissive));
+    const fs::path plain = scratch("ignored_plain.exr"), extra = scratch("ignored_extra.exr");
+    REQUIRE(runCli("convert " + q(in) + " --to luminance -o " + q(plain)).err.empty());
+    // An emissive image has no illuminant; luminance is V(lambda) whatever the observer; the
+    // exposure is rgb's, the scale falsecolor's, --sensor picks a grid of a sensor JSON.
+    const Run r = runCli("convert " + q(in) +
+                         " --to luminance --illuminant A --observer 1964 --exposure 2 --scale log "
+                         "--sensor floor -o " +
+                         q(extra));
+    REQUIRE(r.code == 0);
+    for (const char* option :
+         {"--illuminant is ignored", "--observer is ignored", "--exposure is ignored",
+          "--scale is ignored", "--sensor is ignored"}) {
+        INFO(r.err);
+        CHECK(r.err.find(std::string("candela: warning: ") + option) != std::string::npos);
+    }
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 5);
+    CHECK(readExrPlanes(extra.string()).find("luminance")->values[0] ==
+          readExrPlanes(plain.string()).find("luminance")->values[0]);
+    // Options that apply draw no warning: the observer and illuminant of reflective xyz, --layer
+    // of an EXR, --exposure and --display of an rgb PNG, --max of falsecolor.
+    const fs::path patch = scratch("ignored_patch.exr");
+    writeSpectralExr(patch.string(), binned(Spectrum::constant(0.5), SpectralKind::Reflective));
+    CHECK(runCli("convert " + q(patch) +
+                 " --to xyz --illuminant A --observer 1964 --layer reflective -o " +
+                 q(scratch("ignored_xyz.exr")))
+              .err.empty());
+    CHECK(runCli("convert " + q(in) + " --to rgb --exposure 1 --display sRGB -o " +
+                 q(scratch("ignored.png")))
+              .err.empty());
+    CHECK(
+        runCli("convert " + q(in) + " --to falsecolor --max 100 -o " + q(scratch("ignored_fc.png")))
+            .err.empty());
+    // A refused conversion names its error alone.
+    const Run refused =
+        runCli("convert " + q(patch) + " --to luminance --exposure 2 -o " + q(extra));
+    CHECK(refused.code == 2);
+    CHECK(refused.err.find("warning") == std::string::npos);
 }
 
 TEST_CASE("bad input: exit 2, one message naming the problem, no output file", "[io]") {
