@@ -282,13 +282,19 @@ SampledSpectrum PathTracer::trace(Ray ray, SampledSpectrum beta, int depth, cons
         if (beta.isZero()) return L;
         if (depth + 1 > settings_.roulette_depth) {
             // Russian roulette: survive with q, reweight by 1/q (unbiased). q = throughput / w
-            // (w = settings_.roulette_throughput) keeps survivors at weight about w: a path is
-            // only gambled with once its throughput is below w, and at most 0.95 so that paths
-            // in lossless enclosures end too.
-            const double q =
-                std::min(0.95, beta.maxValue() * eta_scale / settings_.roulette_throughput);
-            if (u_rr >= q) return L;
-            beta = beta * static_cast<float>(1.0 / q);
+            // (w = settings_.roulette_throughput) keeps survivors at weight about w. A path is
+            // only gambled with once its throughput is below w: killing one that still carries
+            // most of its light (glass, mirrors, white walls) at 5% a bounce made rare dark
+            // outliers, and standard errors blind to them in runs that drew none (a sensor
+            // behind n = 2.4 glass read +7 of its errors in a quarter of the seeds). Deep in a
+            // path (lossless_roulette_depth) a 5% gamble ends lossless enclosures, unbiased.
+            const double q = beta.maxValue() * eta_scale / settings_.roulette_throughput;
+            const double survive =
+                q < 1.0 ? q : (depth + 1 > settings_.lossless_roulette_depth ? 0.95 : 1.0);
+            if (survive < 1.0) {
+                if (u_rr >= survive) return L;
+                beta = beta * static_cast<float>(1.0 / survive);
+            }
         }
         if (isTransmission(bs.flags) && m->absorption_per_m()) {
             // Into the dielectric (wo outside, wi inside) or out of it.

@@ -3,7 +3,7 @@
 // combined with BSDF sampling by multiple importance sampling (power heuristic); delta lobes skip
 // light sampling and their hits count fully; Russian roulette on the throughput (with the
 // radiance scaling of refraction taken out) once it is below PathSettings::roulette_throughput,
-// after a few bounces; a maximum number of bounces.
+// after a few bounces (and, deep in a path, at any throughput); a maximum number of bounces.
 //
 // - Refraction: paths enter and leave closed shapes through dielectric boundaries; after a
 //   refraction into a dielectric with absorption_per_m the path is in that medium until it
@@ -40,6 +40,10 @@ struct PathSettings {
     // noise per ray: on the CIE 171 4 m cube (rho = 0.5) 2.5x less variance x time for sensors,
     // neutral on the Cornell camera (bench/; README Benchmarks).
     double roulette_throughput = 0.1;
+    // From this bounce on, paths at or above that throughput play too, surviving with 0.95, so
+    // that paths in lossless enclosures (mirror boxes, white furnaces) end before max_depth
+    // without bias. Far beyond the bounces any ordinary path reaches with such a throughput.
+    int lossless_roulette_depth = 32;
     // How camera and sensor samples draw their numbers (sampler.h). The path tracer itself takes
     // whatever Sampler it is given.
     SamplerKind sampler = SamplerKind::Sobol;

@@ -379,15 +379,77 @@ TEST_CASE("Beer-Lambert: a chord of length l through an absorbing sphere transmi
             }
         }
         {
-            // Roulette from the first vertex on: survival q = min(0.95, beta), weight 1/q; the
-            // mean stays exp(-sigma l).
+            // Roulette from the first vertex on, below a throughput of 1: survival q = beta at
+            // the exit (the entry, at beta = 1, is not gambled with), weight 1/q; the mean stays
+            // exp(-sigma l).
             PathSettings s = longPaths();
             s.roulette_depth = 0;
+            s.roulette_throughput = 1.0;
             // Each sample is 0 or 1 (Bernoulli, p = exp(-sigma l)): sigma/mean = sqrt((1-p)/(p N)).
             const Estimate e = test::radianceAt550(scene, ray, 100000, 22, stream++, s);
             checkEstimate(e, expected, 0.01);
         }
     }
+}
+
+TEST_CASE(
+    "roulette spares paths that still carry their light: lossless glass in a flat dome is "
+    "exactly the dome on every path",
+    "[analytic]") {
+    // A smooth sphere of n = 2.4 (F = 0.17 at normal incidence, so a third of the paths bounce
+    // inside past the roulette depth) in a dome of 1 W/m2/sr/nm: a lossless dielectric is
+    // invisible, and every path leaves with throughput 1 (the 1/n^2 radiance scaling in and n^2
+    // out cancel). Roulette that gambled with such paths at 5% a bounce (survival capped at 0.95)
+    // set about one path in 700 to 0 and the rest to 1/0.95^k: rare dark outliers, and sensors'
+    // standard errors blind to them in runs that drew none.
+    Scene scene(visible());
+    scene.addShape(makeSphere({0, 0, 0}, 1.0, false), scene.addMaterial(glass(2.4)));
+    scene.addLight(std::make_unique<DomeLight>(Spectrum::constant(1.0), kMinNm, kMaxNm));
+    scene.commit();
+    const PathTracer tracer(scene, PathSettings{});
+    const SampledWavelengths wl = SampledWavelengths::fixed(550);
+    for (double b : {0.0, 0.5, 0.9}) {
+        Ray ray;
+        ray.origin = {b, 0, 3};
+        ray.direction = {0, 0, -1};
+        double lo = 1e300, hi = -1e300;
+        for (int k = 0; k < 20000; ++k) {
+            auto rng = Sampler::independent(31, 7, static_cast<uint64_t>(k));
+            const double v = tracer.radiance(ray, wl, rng)[0];
+            lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+        INFO("impact parameter " << b << " m: radiance from " << lo << " to " << hi);
+        CHECK(lo == Approx(1.0).epsilon(1e-5));
+        CHECK(hi == Approx(1.0).epsilon(1e-5));
+    }
+}
+
+TEST_CASE("roulette still ends paths in a lossless enclosure: 32 bounces, then 5% a bounce",
+          "[analytic][statistical]") {
+    // Inside a closed perfect mirror (F = 1 to 4e-12) a path never loses throughput. Bounces 0-31
+    // are never gambled with; from bounce 32 on each survives with 0.95, so the path reaches
+    // 32 + K vertices with K geometric (p = 0.05): mean 52 closest-hit rays, sd sqrt(0.95)/0.05.
+    Scene scene(visible());
+    scene.addShape(makeSphere({0, 0, 0}, 1.0, true), scene.addMaterial(perfectMirror()));
+    scene.commit();
+    PathSettings s;
+    s.max_depth = 100000;
+    REQUIRE(s.lossless_roulette_depth == 32);
+    const PathTracer tracer(scene, s);
+    const SampledWavelengths wl = SampledWavelengths::fixed(550);
+    Ray ray;
+    ray.origin = {0.1, 0.2, 0};
+    ray.direction = normalize(Vec3(0.3, -0.5, 0.8));
+    const int n = 4000;
+    const uint64_t before = PathTracer::raysTracedOnThisThread();
+    for (int k = 0; k < n; ++k) {
+        auto rng = Sampler::independent(32, 9, static_cast<uint64_t>(k));
+        tracer.radiance(ray, wl, rng);
+    }
+    const double mean = static_cast<double>(PathTracer::raysTracedOnThisThread() - before) / n;
+    const double se = std::sqrt(0.95) / 0.05 / std::sqrt(static_cast<double>(n));
+    INFO("mean rays per path " << mean << ", expected 52 +- " << se);
+    CHECK(std::abs(mean - 52.0) <= kSigmas * se);
 }
 
 // ------------------------------------------------------------------------------------------------
