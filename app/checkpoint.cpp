@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -97,6 +98,10 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path + ": is a folder, not a checkpoint");
+    if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such checkpoint");
     std::ifstream f(path, std::ios::binary);
     if (!f) throw InputError(path + ": cannot read the checkpoint");
     auto refuse = [&](const std::string& why) { throw InputError(path + ": " + why); };

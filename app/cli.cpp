@@ -37,6 +37,15 @@ std::function<std::string(const std::string&)> numberCheck(double bound, bool st
     };
 }
 
+// Rank 0 prints the verdict of a failed agreement (mpi_world.h) once for the job: the failed
+// rank's own message, or how one rank's run differs.
+void printVerdict(const MpiWorld::Verdict& v) {
+    if (!MpiWorld::isRoot() || v.code == 0) return;
+    std::cerr << "candela: ";
+    if (!v.differs) std::cerr << "rank " << v.rank << ": ";
+    std::cerr << v.message << "\n";
+}
+
 }  // namespace
 
 std::function<std::string(const std::string&)> greaterThan(double bound) {
@@ -61,6 +70,9 @@ std::function<std::string(const std::string&)> integerIn(long long lo, long long
 
 int runCandela(int argc, char** argv) {
     markProcessStart();
+    // Their ranks work together: each must reach the agreement, even to report an error.
+    if (argc > 1 && (std::string(argv[1]) == "render" || std::string(argv[1]) == "measure"))
+        MpiWorld::expectAgreement();
     CLI::App app{
         "candela: spectral radiometry simulator (watts and lumens, every value with its unit)"};
     app.require_subcommand(1);
@@ -122,13 +134,25 @@ int runCandela(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
+        if (MpiWorld::agreementPending()) {
+            const MpiWorld::Verdict v = MpiWorld::agree(2, e.what());
+            printVerdict(v);
+            return v.code;
+        }
         std::cerr << "candela: " << e.what() << "\n";
         return 2;
     }
 
-    // Under MPI every rank meets the same input errors: rank 0 says them. An error after the
-    // ranks began to work together ends them all (the others would wait for this one forever).
+    // Under MPI, rank 0 speaks for the job. A render or measure rank that fails before the ranks
+    // start together joins their agreement with its error (the others would wait for it
+    // forever), and rank 0 prints the failure once. An error after they began to work together
+    // ends them all.
     auto fail = [](const char* kind, const char* what, int code) {
+        if (MpiWorld::agreementPending()) {
+            const MpiWorld::Verdict v = MpiWorld::agree(code, std::string(kind) + what);
+            printVerdict(v);
+            return v.code;
+        }
         const bool collective = MpiWorld::inCollectivePhase();
         if (MpiWorld::isRoot() || collective) {
             std::cerr << "candela: ";
@@ -144,6 +168,9 @@ int runCandela(int argc, char** argv) {
     try {
         for (auto& [sub, run] : commands)
             if (sub->parsed()) return run();
+    } catch (const RanksDisagree& e) {
+        printVerdict(e.verdict);
+        return e.verdict.code;
     } catch (const InputError& e) {
         return fail("error: ", e.what(), 2);
     } catch (const std::exception& e) {

@@ -191,7 +191,7 @@ int runConvert(const ConvertCommand& cmd) {
         throw InputError("--quantity: unknown quantity \"" + cmd.quantity +
                          "\" (known: " + knownQuantities() + ")");
     // An output nowhere to go is a bad -o (exit 2), checked as render's outputs are.
-    checkOutputTargets({{cmd.output, "-o"}});
+    checkOutputTargets({{cmd.output, "-o"}}, {cmd.input});
     if (lowerExtension(cmd.input) == ".json") {
         const int rc = runLuxMap(cmd);
         warnIgnoredOptions(cmd, "sensor JSON", lowerExtension(cmd.output) == ".png");

@@ -7,6 +7,9 @@
 #pragma once
 
 #include <cstdint>
+#include <exception>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace candela {
@@ -27,6 +30,24 @@ class MpiWorld {
     // others would wait for this one forever.
     static bool inCollectivePhase();
 
+    // The ranks agree to start their work together, once, before any other collective call:
+    // each says whether it is ready (code 0, `text` the identity of the run it prepared) or
+    // failed (code 2 or 1, `text` its message). The verdict, the same on every rank: code 0 if
+    // every rank is ready with rank 0's identity; else the failure of the lowest failed rank, or
+    // code 2 for the lowest rank whose run differs, `rank` naming it and `message` saying it.
+    // A rank that fails before its command reaches the agreement joins it from its error
+    // handler (agreementPending), so the others never wait for it forever.
+    struct Verdict {
+        int code = 0, rank = 0;
+        std::string message;   // the failed rank's own message ("error: ..."), or the difference
+        bool differs = false;  // the ranks prepared different runs (none failed)
+    };
+    static Verdict agree(int code, const std::string& text);
+    // Set before the command runs, by commands whose ranks work together (render, measure).
+    static void expectAgreement();
+    // True when this process expects the agreement and has not yet made it.
+    static bool agreementPending();
+
     // The bitwise OR of every rank's flags, on every rank (MPI_Allreduce).
     static uint32_t orFlags(uint32_t flags);
     // Every rank's values summed element by element, on every rank (MPI_Allreduce).
@@ -39,6 +60,14 @@ class MpiWorld {
     static double communicationSeconds();
     // True when the binary was built with MPI.
     static bool builtWithMpi();
+};
+
+// Thrown by a ready rank whose agreement (MpiWorld::agree) found another rank failed or
+// different: the command ends with the verdict's code, rank 0 printing its message once.
+struct RanksDisagree : std::exception {
+    explicit RanksDisagree(MpiWorld::Verdict v) : verdict(std::move(v)) {}
+    const char* what() const noexcept override { return verdict.message.c_str(); }
+    MpiWorld::Verdict verdict;
 };
 
 }  // namespace candela

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "app/mpi_world.h"
 
@@ -14,6 +15,7 @@ namespace candela {
 namespace {
 
 bool g_started = false, g_collective = false;
+bool g_expect_agreement = false, g_agreed = false;
 int g_rank = 0, g_size = 1;
 double g_comm_seconds = 0;
 
@@ -61,6 +63,79 @@ void MpiWorld::abortAll(int code) {
 int MpiWorld::rank() { return g_rank; }
 int MpiWorld::size() { return g_size; }
 bool MpiWorld::inCollectivePhase() { return g_started && g_collective; }
+
+void MpiWorld::expectAgreement() { g_expect_agreement = true; }
+bool MpiWorld::agreementPending() {
+    return g_started && g_size > 1 && g_expect_agreement && !g_agreed;
+}
+
+namespace {
+
+// The first "key=value" line in which two identities (agree's texts) differ, as "key (a vs b)".
+std::string firstDifference(const std::string& a, const std::string& b) {
+    auto lines = [](const std::string& t) {
+        std::vector<std::string> out;
+        size_t from = 0;
+        for (size_t nl; (nl = t.find('\n', from)) != std::string::npos; from = nl + 1)
+            out.push_back(t.substr(from, nl - from));
+        if (from < t.size()) out.push_back(t.substr(from));
+        return out;
+    };
+    const auto la = lines(a), lb = lines(b);
+    for (size_t i = 0; i < std::max(la.size(), lb.size()); ++i) {
+        const std::string x = i < la.size() ? la[i] : "", y = i < lb.size() ? lb[i] : "";
+        if (x == y) continue;
+        const size_t eq = x.find('='), eq_y = y.find('=');
+        const std::string key = x.substr(0, eq), key_y = y.substr(0, eq_y);
+        if (key == key_y && eq != std::string::npos)
+            return key + " (" + x.substr(eq + 1) + " against " + y.substr(eq_y + 1) + ")";
+        return "'" + x + "' against '" + y + "'";
+    }
+    return "nothing";
+}
+
+}  // namespace
+
+MpiWorld::Verdict MpiWorld::agree(int code, const std::string& text) {
+    if (!g_started || g_size == 1) return {code, 0, code != 0 ? text : std::string()};
+    g_agreed = true;
+    CommTimer timer;
+    // Every rank's code and text to rank 0, which decides; its verdict to every rank.
+    const int mine[2] = {code, static_cast<int>(text.size())};
+    std::vector<int> heads(g_rank == 0 ? 2 * g_size : 0);
+    check(MPI_Gather(mine, 2, MPI_INT, heads.data(), 2, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
+    std::vector<int> counts, offsets;
+    std::string all;
+    if (g_rank == 0) {
+        for (int r = 0; r < g_size; ++r) {
+            offsets.push_back(static_cast<int>(all.size()));
+            counts.push_back(heads[2 * r + 1]);
+            all.resize(all.size() + static_cast<size_t>(heads[2 * r + 1]));
+        }
+    }
+    check(MPI_Gatherv(text.data(), mine[1], MPI_CHAR, all.data(), counts.data(), offsets.data(),
+                      MPI_CHAR, 0, MPI_COMM_WORLD),
+          "MPI_Gatherv");
+    Verdict v;
+    if (g_rank == 0) {
+        auto textOf = [&](int r) { return all.substr(offsets[r], counts[r]); };
+        for (int r = 0; r < g_size && v.code == 0; ++r)
+            if (heads[2 * r] != 0) v = {heads[2 * r], r, textOf(r)};
+        for (int r = 1; r < g_size && v.code == 0; ++r)
+            if (textOf(r) != textOf(0))
+                v = {2, r,
+                     "error: rank " + std::to_string(r) + " prepared another run than rank 0: " +
+                         firstDifference(textOf(r), textOf(0)) +
+                         " (every rank must read the same scene, files and options)",
+                     true};
+    }
+    int head[4] = {v.code, v.rank, static_cast<int>(v.message.size()), v.differs ? 1 : 0};
+    check(MPI_Bcast(head, 4, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Bcast");
+    v.code = head[0], v.rank = head[1], v.differs = head[3] != 0;
+    v.message.resize(static_cast<size_t>(head[2]));
+    check(MPI_Bcast(v.message.data(), head[2], MPI_CHAR, 0, MPI_COMM_WORLD), "MPI_Bcast");
+    return v;
+}
 
 uint32_t MpiWorld::orFlags(uint32_t flags) {
     if (!g_started) return flags;

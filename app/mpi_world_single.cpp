@@ -1,6 +1,7 @@
 // MpiWorld for a build without MPI: one process, no communication (mpi_world.h).
 #include <cstdlib>
 #include <iostream>
+#include <string>
 #include <utility>
 
 #include "app/mpi_world.h"
@@ -17,6 +18,11 @@ void MpiWorld::abortAll(int code) { std::exit(code); }
 int MpiWorld::rank() { return 0; }
 int MpiWorld::size() { return 1; }
 bool MpiWorld::inCollectivePhase() { return false; }
+MpiWorld::Verdict MpiWorld::agree(int code, const std::string& text) {
+    return {code, 0, code != 0 ? text : std::string()};
+}
+void MpiWorld::expectAgreement() {}
+bool MpiWorld::agreementPending() { return false; }
 uint32_t MpiWorld::orFlags(uint32_t flags) { return flags; }
 std::vector<double> MpiWorld::sumOverRanks(std::vector<double> values) { return values; }
 std::vector<std::vector<char>> MpiWorld::gatherToRoot(std::vector<char> mine) {

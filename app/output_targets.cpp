@@ -1,11 +1,14 @@
 #include "app/output_targets.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <utility>
 
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 
 namespace candela {
 std::string lowerExtension(const std::string& path) {
@@ -15,8 +18,11 @@ std::string lowerExtension(const std::string& path) {
     return e;
 }
 
-void checkOutputTargets(const std::vector<OutputTarget>& targets) {
+void checkOutputTargets(const std::vector<OutputTarget>& targets,
+                        const std::vector<std::string>& inputs_to_read) {
     namespace fs = std::filesystem;
+    std::vector<InputFileRead> inputs = inputFilesRead();
+    for (const std::string& in : inputs_to_read) inputs.push_back({in, "input file"});
     std::vector<std::pair<fs::path, const OutputTarget*>> seen;
     for (const OutputTarget& t : targets) {
         if (t.path.empty()) throw InputError(t.where + ": no file name given");
@@ -36,6 +42,17 @@ void checkOutputTargets(const std::vector<OutputTarget>& targets) {
         if (fs::exists(file) && !fs::is_regular_file(file))
             throw InputError(t.where + ": " + t.path +
                              " is not a regular file (a device or a pipe would be replaced)");
+        // Found now, not when the finished work is written (a read-only folder lost the whole
+        // render). The finished file is written beside the target, then renamed over it.
+        if (::access(file.parent_path().c_str(), W_OK | X_OK) != 0)
+            throw InputError(t.where + ": output folder " + file.parent_path().string() +
+                             " cannot be written (" + t.path + ")");
+        std::error_code ec;
+        const bool exists = fs::exists(file, ec);
+        for (const InputFileRead& in : inputs)
+            if (exists && fs::equivalent(file, in.path, ec))
+                throw InputError(t.where + ": " + t.path + " is the " + in.kind + " " + in.path +
+                                 ", which this command reads: writing it would destroy it");
         const fs::path same = fs::weakly_canonical(file);
         for (const auto& [other, first] : seen)
             if (other == same)

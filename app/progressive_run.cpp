@@ -34,7 +34,8 @@ double secondsSince(Clock::time_point t) {
 
 // Flags OR-ed over the ranks after every pass.
 constexpr uint32_t kStopForSigint = 1, kStopForSigterm = 8, kStopForTime = 2, kCheckpointDue = 4;
-constexpr uint32_t kStopForSignal = kStopForSigint | kStopForSigterm;
+constexpr uint32_t kStopForSigusr1 = 16;
+constexpr uint32_t kStopForSignal = kStopForSigint | kStopForSigterm | kStopForSigusr1;
 
 std::string number(double v) {
     std::ostringstream s;
@@ -64,6 +65,10 @@ std::map<std::string, std::string> runIdentity(const LoadedScene& s, const RunOv
     // How lights' amounts are integrated (spectral/integrate.h): a checkpoint written while they
     // used the CIE 5 nm summation holds lights of other sizes.
     id["light_amounts"] = "integrals on the 1 nm grid";
+    const PathSettings path = pathSettings(s);
+    id["roulette"] = "below throughput " + number(path.roulette_throughput) + " from bounce " +
+                     std::to_string(path.roulette_depth) + ", survival 0.95 at most from bounce " +
+                     std::to_string(path.lossless_roulette_depth);
     id["max_depth"] = std::to_string(s.max_depth);
     id["wavelengths_per_sample"] = std::to_string(s.spectral.wavelengths_per_sample);
     id["wavelength_range_nm"] = number(s.spectral.min_nm) + "-" + number(s.spectral.max_nm);
@@ -200,6 +205,17 @@ ProgressiveResult runProgressive(const LoadedScene& s, const RunOverrides& run,
         }
         pass = c.pass;
     }
+    // Under MPI the ranks start together only if every one prepared this very run (a rank whose
+    // scene, options or checkpoint differ would mix other samples into the image).
+    {
+        std::ostringstream text;
+        for (const auto& [key, value] : identity) text << key << "=" << value << "\n";
+        text << "time_limit_s=" << (options.time_limit_s ? number(*options.time_limit_s) : "none")
+             << "\nresume=" << (options.resume.empty() ? "none" : "pass " + std::to_string(pass))
+             << "\n";
+        MpiWorld::Verdict verdict = MpiWorld::agree(0, text.str());
+        if (verdict.code != 0) throw RanksDisagree(std::move(verdict));
+    }
 
     // Rank 0 gathers every rank's tiles and points into its own sums.
     auto gather = [&] {
@@ -256,7 +272,9 @@ ProgressiveResult runProgressive(const LoadedScene& s, const RunOverrides& run,
 
         uint32_t flags = 0;
         if (const int sig = pendingStopSignal())
-            flags |= sig == SIGTERM ? kStopForSigterm : kStopForSigint;
+            flags |= sig == SIGTERM   ? kStopForSigterm
+                     : sig == SIGUSR1 ? kStopForSigusr1
+                                      : kStopForSigint;
         if (options.time_limit_s &&
             secondsSince(g_process_start) + longest_pass_s > *options.time_limit_s)
             flags |= kStopForTime;
@@ -270,9 +288,10 @@ ProgressiveResult runProgressive(const LoadedScene& s, const RunOverrides& run,
             last_checkpoint = Clock::now();
         }
         if (stop) {
-            result.stop_signal = (flags & kStopForSigterm)  ? SIGTERM
-                                 : (flags & kStopForSigint) ? SIGINT
-                                                            : 0;
+            result.stop_signal = (flags & kStopForSigterm)   ? SIGTERM
+                                 : (flags & kStopForSigint)  ? SIGINT
+                                 : (flags & kStopForSigusr1) ? SIGUSR1
+                                                             : 0;
             result.time_limited = (flags & kStopForTime) != 0;
             break;
         }

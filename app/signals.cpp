@@ -4,6 +4,8 @@
 
 #include <csignal>
 
+#include "picture_io/atomic_file.h"
+
 namespace candela {
 namespace {
 
@@ -11,7 +13,8 @@ volatile std::sig_atomic_t g_signal = 0;
 
 extern "C" void onStopSignal(int signal) {
     if (g_signal != 0) {
-        // The second one: the default action, now.
+        // The second one: the default action, now, leaving no temporary of a file being written.
+        removeLiveTemporariesForSignal();
         std::signal(signal, SIG_DFL);
         std::raise(signal);
         return;
@@ -28,6 +31,15 @@ void catchStopSignals() {
     action.sa_flags = SA_RESTART;
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
+    sigaction(SIGUSR1, &action, nullptr);
+}
+
+const char* stopSignalName(int signal) {
+    return signal == SIGINT    ? "SIGINT"
+           : signal == SIGTERM ? "SIGTERM"
+           : signal == SIGUSR1 ? "SIGUSR1"
+           : signal == 0       ? ""
+                               : "a signal";
 }
 
 int pendingStopSignal() { return g_signal; }

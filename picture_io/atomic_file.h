@@ -11,11 +11,18 @@
 
 namespace candela {
 
-// Removes the temporaries ".<name>.<pid>.<n>.tmp" that processes no longer alive left in
-// `folder` (a SIGKILL during a write leaves its temporary behind; the next run into the folder
-// clears it). Scans each folder once per process; returns how many it removed. AtomicFile calls
-// it for its folder.
-int removeStaleTemporaries(const std::filesystem::path& folder);
+// Removes the temporaries of `target_name` that processes of this host no longer alive left in
+// `folder`: ".<target_name>.<host>.<pid>.<n>.tmp" (a SIGKILL during a write leaves its temporary
+// behind; the next run writing that file clears it). Nothing else is touched: not other files'
+// temporaries, not another host's (a folder shared by the nodes of a cluster), not a user's own
+// ".something.12.0.tmp". Scans each (folder, name) once per process; returns how many it removed.
+// AtomicFile calls it for its target.
+int removeStaleTemporaries(const std::filesystem::path& folder, const std::string& target_name);
+
+// Unlinks the temporaries of the AtomicFiles alive right now: for a signal handler about to end
+// the process (app/signals.cpp), which would otherwise leave a half-written temporary, up to
+// gigabytes, until the next run. Async-signal-safe (unlink(2) on paths kept ready).
+void removeLiveTemporariesForSignal();
 
 class AtomicFile {
   public:
@@ -25,7 +32,7 @@ class AtomicFile {
     AtomicFile(const AtomicFile&) = delete;
     AtomicFile& operator=(const AtomicFile&) = delete;
 
-    // Where to write: "<folder>/.<name>.<pid>.<n>.tmp".
+    // Where to write: "<folder>/.<name>.<host>.<pid>.<n>.tmp".
     const std::filesystem::path& tempPath() const { return temp_; }
     const std::filesystem::path& target() const { return target_; }
     // Renames the temporary onto the target (IoError on failure; the temporary is removed).
@@ -34,6 +41,7 @@ class AtomicFile {
   private:
     std::filesystem::path target_, temp_;
     bool committed_ = false;
+    int live_slot_ = -1;  // its slot in the table removeLiveTemporariesForSignal reads
 };
 
 }  // namespace candela

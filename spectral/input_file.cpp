@@ -1,15 +1,31 @@
 #include "spectral/input_file.h"
 
 #include <filesystem>
+#include <mutex>
 
 #include "spectral/error.h"
 
 namespace candela {
+namespace {
+
+std::mutex g_read_mutex;  // scenes load their meshes and images on several threads
+std::vector<InputFileRead> g_read;
+
+}  // namespace
+
+std::vector<InputFileRead> inputFilesRead() {
+    std::lock_guard<std::mutex> lock(g_read_mutex);
+    return g_read;
+}
 
 void requireInputFile(const std::string& path, const std::string& kind) {
     std::error_code ec;
     const std::filesystem::file_status st = std::filesystem::status(path, ec);
-    if (std::filesystem::is_regular_file(st)) return;
+    if (std::filesystem::is_regular_file(st)) {
+        std::lock_guard<std::mutex> lock(g_read_mutex);
+        g_read.push_back({path, kind});
+        return;
+    }
     const bool vowel =
         !kind.empty() && std::string("aeiouAEIOU").find(kind[0]) != std::string::npos;
     const std::string a_kind = (vowel ? "an " : "a ") + kind;

@@ -5,11 +5,20 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace candela {
 
 // Throws InputError "<path>: no such <kind>" or "<path>: is a folder, not a <kind>" (kind, e.g.
 // "scene file", "mesh file"); anything else that exists (a file, a pipe) is left to the reader.
+// A regular file that passes is remembered as read by this process (inputFilesRead).
 void requireInputFile(const std::string& path, const std::string& kind);
+
+// Every regular file requireInputFile has passed in this process, with its kind, so that no
+// output is written over one of them (app/output_targets.h).
+struct InputFileRead {
+    std::string path, kind;
+};
+std::vector<InputFileRead> inputFilesRead();
 
 }  // namespace candela

@@ -151,6 +151,23 @@ TEST_CASE("measure stopped by SIGTERM and resumed prints the uninterrupted docum
     CHECK(resumed.out == full.out);
 }
 
+TEST_CASE("SIGUSR1 stops a render after its pass as SIGINT does: exit 138, the outputs say so",
+          "[app][progressive]") {
+    // mpirun kills its ranks a second after Ctrl-C or SIGTERM, but forwards SIGUSR1 to each.
+    TempDir dir;
+    writeScene(dir, "s.json", 64, 1024);
+    const pid_t pid = spawn(
+        "render s.json -o part.exr --quiet --threads 1 --checkpoint ck.bin --checkpoint-every 0.01",
+        dir);
+    REQUIRE(waitForFile(dir.work / "ck.bin"));
+    kill(pid, SIGUSR1);
+    REQUIRE(waitFor(pid) == 128 + SIGUSR1);
+    CHECK(exrAttribute(dir.work / "part.exr", "stoppedEarly") == "SIGUSR1");
+    CHECK(std::stoi(exrAttribute(dir.work / "part.exr", "spp")) < 1024);
+    std::ifstream in(dir.work / "tiny.sensors.json");
+    CHECK(json::parse(in)["stopped_early"] == "SIGUSR1");
+}
+
 TEST_CASE("SIGKILL at random moments leaves every output whole or absent", "[app][progressive]") {
     TempDir dir;
     // 1 nm bins: the EXR (470 channels) takes a while to write, so kills land in writes too.
@@ -242,6 +259,62 @@ TEST_CASE("mpirun -np 2 and -np 3 write the bytes of one process, camera and sen
     }
 }
 
+TEST_CASE("mpirun: a rank that fails or prepared another run ends the job with exit 2, at once",
+          "[app][progressive][mpi]") {
+    // A rank that failed before the ranks started together returned to MPI_Finalize while the
+    // others waited for it forever, silently; a rank with another seed or scene was mixed in.
+#ifndef CANDELA_HAS_MPI
+    WARN("candela was built without MPI (CANDELA_WITH_MPI=OFF): nothing to check");
+    return;
+#endif
+    if (!haveMpirun()) FAIL("candela is built with MPI but mpirun is missing (openmpi-bin)");
+    TempDir dir;
+    writeScene(dir, "s.json", 16, 8);
+    // Rank 1 runs with R1_ARGS in place of the scene file's name and after the others.
+    std::ofstream(dir.work / "rank1.sh")
+        << "if [ \"$OMPI_COMM_WORLD_RANK\" = 1 ]; then s=\"$1\"; c=\"$2\"; shift 2;"
+           " exec \"$0\" \"$s\" ${R1_SCENE:-$c} \"$@\" $R1_ARGS; fi; exec \"$0\" \"$@\"\n";
+    auto run = [&](const std::string& env, const std::string& command) {
+        // timeout: a hang (the defect) fails the test in 2 minutes instead of stopping CI.
+        std::string launch = mpirun(2);
+        launch.insert(launch.find("mpirun --"), "timeout 120 ");
+        const std::string line = "cd " + quote(dir.work) + " && " + env + " " + launch +
+                                 "-x R1_SCENE -x R1_ARGS sh -c '. ./rank1.sh' " +
+                                 quote(CANDELA_BINARY) + " " + command + " 2>" +
+                                 quote(dir.root / "mpi.err") + " >/dev/null";
+        const int status = std::system(line.c_str());
+        std::ifstream in(dir.root / "mpi.err");
+        std::stringstream e;
+        e << in.rdbuf();
+        return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, e.str());
+    };
+    const std::pair<int, std::string> good =
+        run("R1_SCENE= R1_ARGS=", "render s.json -o a.exr --quiet");
+    INFO(good.second);
+    REQUIRE(good.first == 0);
+    fs::remove(dir.work / "a.exr");
+    struct Case {
+        std::string env, command, message;
+    };
+    const Case cases[] = {
+        {"R1_SCENE=missing.json R1_ARGS=", "render s.json -o a.exr --quiet",
+         "rank 1: error: missing.json: no such scene file"},
+        {"R1_SCENE= R1_ARGS='--seed 5'", "render s.json -o a.exr --quiet",
+         "rank 1 prepared another run than rank 0: seed (5 against 1)"},
+        {"R1_SCENE= R1_ARGS='--spp 4'", "measure s.json --quiet",
+         "rank 1 prepared another run than rank 0: sensors (7 points, spp 4 against 7 points, "
+         "spp 8)"},
+        {"R1_SCENE= R1_ARGS='--bogus'", "render s.json -o a.exr --quiet", "rank 1: "},
+    };
+    for (const Case& c : cases) {
+        const auto [code, err] = run(c.env, c.command);
+        INFO(c.env << " " << c.command << ": " << err);
+        CHECK(code == 2);  // not 124: timeout's, a hang
+        CHECK_THAT(err, Contains(c.message));
+        CHECK_FALSE(fs::exists(dir.work / "a.exr"));
+    }
+}
+
 TEST_CASE("bad checkpoints and progressive options: exit 2, named, checkpoint untouched",
           "[app][progressive][errors]") {
     TempDir dir;
@@ -301,5 +374,6 @@ TEST_CASE("bad checkpoints and progressive options: exit 2, named, checkpoint un
             "--checkpoint-every must be > 0");
     refused("render s.json --quiet --checkpoint nowhere/ck.bin", "does not exist");
     refused("render s.json --quiet --checkpoint .", "is a folder");
-    refused("render s.json --quiet --resume missing.bin", "missing.bin: cannot read");
+    refused("render s.json --quiet --resume missing.bin", "missing.bin: no such checkpoint");
+    refused("render s.json --quiet --resume .", ".: is a folder, not a checkpoint");
 }

@@ -6,6 +6,9 @@
 // lux maps: test_cli_sensors.cpp). Bad input must exit 2 with one message naming the file (and key
 // path and line) and leave no file behind, not even a temporary; other failures exit 1.
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -733,6 +736,72 @@ TEST_CASE("render refuses two outputs naming one file: exit 2 naming both keys, 
     const Run r = cli("render tiny.json --quiet", dir);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("outputs.png") && Contains("is a folder"));
+}
+
+TEST_CASE("render refuses an output or checkpoint that is one of its inputs: exit 2, input intact",
+          "[io]") {
+    // A checkpoint over the scene file (or its mesh) destroyed it, exit 0; so did a sensor JSON
+    // named like the scene.
+    TempDir dir;
+    json scene = tinyScene();
+    auto refused = [&](const std::string& command, const char* key, const char* input) {
+        writeScene(dir, scene, "tiny.json");
+        const std::string scene_before = readText(dir.work / "tiny.json");
+        const std::string mesh_before = readText(dir.work / "quad.obj");
+        const std::set<std::string> start = listing(dir.work);
+        const Run r = cli(command, dir);
+        INFO(command << ": " << r.err);
+        CHECK(r.exit_code == 2);
+        CHECK(lineCount(r.err) == 1);
+        CHECK_THAT(r.err, Contains(key) && Contains(input) && Contains("which this command reads"));
+        CHECK(listing(dir.work) == start);
+        CHECK(readText(dir.work / "tiny.json") == scene_before);
+        CHECK(readText(dir.work / "quad.obj") == mesh_before);
+    };
+    refused("render tiny.json --quiet --checkpoint tiny.json", "--checkpoint", "is the scene file");
+    refused("render tiny.json --quiet --checkpoint quad.obj", "--checkpoint", "is the mesh file");
+    scene["outputs"]["sensors"] = "./tiny.json";
+    refused("render tiny.json --quiet", "outputs.sensors", "is the scene file");
+    // And convert's output over its input.
+    scene["outputs"].erase("sensors");
+    writeScene(dir, scene, "tiny.json");
+    REQUIRE(cli("render tiny.json --quiet", dir).exit_code == 0);
+    const std::string exr = scene["outputs"]["exr"].get<std::string>();
+    const std::string exr_before = readText(dir.work / exr);
+    const Run c = cli("convert " + exr + " --to luminance -o " + exr, dir);
+    CHECK(c.exit_code == 2);
+    CHECK_THAT(c.err, Contains("-o") && Contains("which this command reads"));
+    CHECK(readText(dir.work / exr) == exr_before);
+}
+
+TEST_CASE("render into a folder it may not write is refused before the render: exit 2", "[io]") {
+    // Found only when the finished render was written, exit 1, the render lost.
+    TempDir dir;
+    writeScene(dir, tinyScene(), "tiny.json");
+    fs::create_directories(dir.work / "locked");
+    fs::permissions(dir.work / "locked", fs::perms::owner_read | fs::perms::owner_exec);
+    // Root writes anywhere: drop the capability that lets it (setpriv, util-linux).
+    const bool root = ::geteuid() == 0;
+    if (root && std::system("command -v setpriv >/dev/null 2>&1") != 0) {
+        WARN("running as root without setpriv: cannot make a folder unwritable");
+        return;
+    }
+    const std::string as_user =
+        root ? "--bounding-set -dac_override,-dac_read_search,-fowner " : "";
+    const std::string command =
+        "cd " + quote(dir.work) + " && " + (root ? "setpriv " + as_user : std::string()) +
+        quote(CANDELA_BINARY) + " render tiny.json --quiet -o locked/out.exr 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    std::string err;
+    char buffer[4096];
+    for (size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) err.append(buffer, n);
+    const int status = pclose(pipe);
+    fs::permissions(dir.work / "locked", fs::perms::owner_all);
+    INFO(err);
+    CHECK(WEXITSTATUS(status) == 2);
+    CHECK_THAT(err, Contains("-o: output folder") && Contains("cannot be written"));
+    CHECK(fs::is_empty(dir.work / "locked"));
 }
 
 TEST_CASE("render refuses a picture named for another format: exit 2 naming the key", "[io]") {
