@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <vector>
 
 #include "picture_io/atomic_file.h"
 #include "spectral/error.h"
@@ -68,12 +69,22 @@ std::string headerText(const Checkpoint& c) {
 
 }  // namespace
 
+std::string textHash(const std::string& text) {
+    Hash64 h;
+    h.add(text.data(), text.size());
+    return hex(h.value());
+}
+
 std::string fileHash(const std::string& path) {
     std::ifstream f(path, std::ios::binary);
     if (!f) throw IoError(path + ": cannot read");
-    const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    // In pieces: the inputs hashed include textures of gigabytes.
     Hash64 h;
-    h.add(bytes.data(), bytes.size());
+    std::vector<char> piece(size_t(1) << 20);
+    while (f) {
+        f.read(piece.data(), static_cast<std::streamsize>(piece.size()));
+        h.add(piece.data(), static_cast<size_t>(f.gcount()));
+    }
     return hex(h.value());
 }
 
@@ -174,8 +185,8 @@ Checkpoint readCheckpoint(const std::string& path) {
 void checkSameRun(const std::string& path, const Checkpoint& c,
                   const std::map<std::string, std::string>& run) {
     // The most telling difference first: version, scene, what is rendered, then the options.
-    std::vector<std::string> order = {"candela_version", "scene_hash", "spp", "seed", "camera",
-                                      "sensors"};
+    std::vector<std::string> order = {"candela_version", "scene_hash", "input_files", "spp", "seed",
+                                      "camera",          "sensors"};
     for (const auto& entry : run)
         if (std::find(order.begin(), order.end(), entry.first) == order.end())
             order.push_back(entry.first);
@@ -189,6 +200,11 @@ void checkSameRun(const std::string& path, const Checkpoint& c,
             throw InputError(path + ": the checkpoint is of another scene (or the scene file "
                                     "changed since): scene hash " +
                              theirs + " in the checkpoint, " + value + " now");
+        if (key == "input_files")
+            throw InputError(path +
+                             ": the files the scene reads (meshes, textures, IES or "
+                             "spectrum files) changed since the checkpoint: " +
+                             theirs + " then, " + value + " now");
         if (key == "candela_version")
             throw InputError(path + ": the checkpoint was written by Candela " + theirs +
                              ", this is " + value);

@@ -27,6 +27,8 @@ struct Checkpoint {
 
 // FNV-1a-style 64-bit hash of a file's bytes, as 16 hex digits (IoError if unreadable).
 std::string fileHash(const std::string& path);
+// The same hash of a string's bytes.
+std::string textHash(const std::string& text);
 
 // Writes atomically; IoError if it cannot.
 void writeCheckpoint(const std::string& path, const Checkpoint& checkpoint);

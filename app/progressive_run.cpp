@@ -2,23 +2,24 @@
 
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
-#include <csignal>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <utility>
 
-#include <CLI/CLI.hpp>
-
 #include "app/checkpoint.h"
 #include "app/commands.h"
-#include "picture_io/sensor_json.h"
 #include "app/mpi_world.h"
 #include "app/progress.h"
 #include "app/signals.h"
+#include "picture_io/sensor_json.h"
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 #include "transport/camera_accumulator.h"
 #include "transport/pass_plan.h"
 
@@ -51,6 +52,19 @@ std::map<std::string, std::string> runIdentity(const LoadedScene& s, const RunOv
     std::map<std::string, std::string> id;
     id["candela_version"] = CANDELA_VERSION;
     id["scene_hash"] = fileHash(s.path);
+    // Every other file the scene read (meshes, textures, IES and spectrum files, environment
+    // maps): a mesh edited between a checkpoint and its resume, or different on one MPI node,
+    // would mix other samples in.
+    std::set<std::string> input_hashes;
+    for (const InputFileRead& in : inputFilesRead()) input_hashes.insert(fileHash(in.path));
+    input_hashes.erase(id["scene_hash"]);
+    std::string all;
+    for (const std::string& h : input_hashes) all += h;
+    id["input_files"] = input_hashes.empty()
+                            ? "none"
+                            : std::to_string(input_hashes.size()) +
+                                  (input_hashes.size() == 1 ? " file, hash " : " files, hash ") +
+                                  textHash(all);
     id["spp"] = std::to_string(spp);
     id["seed"] = std::to_string(effectiveSeed(s, run));
     id["sampler"] = s.sampler == SamplerKind::Sobol ? "sobol" : "independent";

@@ -367,6 +367,11 @@ TEST_CASE("bad checkpoints and progressive options: exit 2, named, checkpoint un
     }
     refused("render s.json --quiet --resume ck.bin", "the checkpoint is of another scene");
     writeScene(dir, "s.json", 16, 64);
+    // The scene file unchanged, its mesh edited (resumed in silence, mixing two meshes' samples).
+    std::ofstream(dir.work / "quad.obj", std::ios::app) << "# edited\n";
+    refused("render s.json --quiet --resume ck.bin",
+            "the files the scene reads (meshes, textures, IES or spectrum files) changed");
+    writeScene(dir, "s.json", 16, 64);
     // Options out of range.
     refused("render s.json --quiet --time-limit 0", "--time-limit must be > 0");
     refused("render s.json --quiet --time-limit -3", "--time-limit must be > 0");
