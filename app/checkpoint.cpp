@@ -1,6 +1,7 @@
 #include "app/checkpoint.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -103,7 +104,9 @@ void writeCheckpoint(const std::string& path, const Checkpoint& c) {
         f.write(c.sensor_sums.data(), static_cast<std::streamsize>(c.sensor_sums.size()));
         f.write(reinterpret_cast<const char*>(&digest), sizeof digest);
         f.flush();
-        if (!f) throw IoError(path + ": cannot write the checkpoint");
+        if (!f)
+            throw IoError(path + ": cannot write the checkpoint" +
+                          (errno ? std::string(": ") + std::strerror(errno) : std::string()));
     }
     out.commit();
 }
@@ -196,10 +199,22 @@ void checkSameRun(const std::string& path, const Checkpoint& c,
         const auto it = c.identity.find(key);
         const std::string theirs = it == c.identity.end() ? "(none)" : it->second;
         if (theirs == value) continue;
-        if (key == "scene_hash")
-            throw InputError(path + ": the checkpoint is of another scene (or the scene file "
-                                    "changed since): scene hash " +
-                             theirs + " in the checkpoint, " + value + " now");
+        if (key == "scene_hash") {
+            // Name what else differs, if anything does: "another scene" alone hid that the
+            // camera had been resized.
+            std::string also;
+            for (const auto& [k, v] : run) {
+                const auto t = c.identity.find(k);
+                if (k != key && t != c.identity.end() && t->second != v) {
+                    also = "; among what changed: " + k + " " + t->second + " then, " + v + " now";
+                    break;
+                }
+            }
+            throw InputError(path +
+                             ": the checkpoint is of another scene (or the scene file "
+                             "changed since): scene hash " +
+                             theirs + " in the checkpoint, " + value + " now" + also);
+        }
         if (key == "input_files")
             throw InputError(path +
                              ": the files the scene reads (meshes, textures, IES or "
