@@ -115,7 +115,7 @@ Checkpoint readCheckpoint(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw InputError(path + ": is a folder, not a checkpoint");
-    if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such checkpoint");
+    if (!std::filesystem::exists(path, ec) && !ec) throw InputError(path + ": no such checkpoint");
     std::ifstream f(path, std::ios::binary);
     if (!f) throw InputError(path + ": cannot read the checkpoint");
     auto refuse = [&](const std::string& why) { throw InputError(path + ": " + why); };

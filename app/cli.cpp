@@ -167,7 +167,20 @@ int runCandela(int argc, char** argv) {
     setLoadWarningsQuiet(!MpiWorld::isRoot());  // rank 0 reports for the job
     try {
         for (auto& [sub, run] : commands)
-            if (sub->parsed()) return run();
+            if (sub->parsed()) {
+                const int code = run();
+                // A render or measure that ended without meeting the other ranks (a path that
+                // returns early) must still release them.
+                if (MpiWorld::agreementPending()) {
+                    const MpiWorld::Verdict v =
+                        MpiWorld::agree(1,
+                                        "failed: internal: the command ended before its ranks "
+                                        "started together");
+                    printVerdict(v);
+                    return v.code;
+                }
+                return code;
+            }
     } catch (const RanksDisagree& e) {
         printVerdict(e.verdict);
         return e.verdict.code;

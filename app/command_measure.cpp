@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/memory_estimate.h"
 #include "app/mpi_world.h"
+#include "app/output_targets.h"
 #include "app/progressive_run.h"
 #include "app/scene_run.h"
 #include "app/signals.h"
@@ -30,6 +31,9 @@ int runMeasure(const MeasureCommand& cmd) {
         throw InputError(cmd.scene + ": sensors: the scene has no sensors to measure");
     const int spp = effectiveSpp(scene, cmd.run);
     checkRunMemory(scene, cmd.scene, spp, nullptr);  // before any work, as render
+    // The checkpoint, checked as render checks its outputs (rank 0 writes it).
+    if (MpiWorld::isRoot() && !cmd.progressive.checkpoint.empty())
+        checkOutputTargets({{cmd.progressive.checkpoint, "--checkpoint"}});
     validateProgressiveOptions(cmd.progressive);
     ProgressiveResult run =
         runProgressive(scene, cmd.run, cmd.progressive, false, true, cmd.run.quiet);

@@ -90,7 +90,9 @@ int runRender(const RenderCommand& cmd) {
 
     // Fail before a long render, not after it, if an output cannot be written.
     // (Bad input, exit 2: a lux map named like the EXR used to replace it.)
-    checkOutputTargets(outputTargets(scene, !cmd.exr.empty(), cmd.progressive.checkpoint));
+    // Rank 0 alone writes, so only its folders matter (a failure reaches the other ranks).
+    if (MpiWorld::isRoot())
+        checkOutputTargets(outputTargets(scene, !cmd.exr.empty(), cmd.progressive.checkpoint));
     SpectralExrWriteOptions exr_options;
     exr_options.threads = cmd.run.threads;
     checkRunMemory(scene, cmd.scene, spp, &exr_options);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "picture_io/atomic_file.h"
 #include "spectral/error.h"
 #include "spectral/input_file.h"
 
@@ -47,12 +48,29 @@ void checkOutputTargets(const std::vector<OutputTarget>& targets,
         if (::access(file.parent_path().c_str(), W_OK | X_OK) != 0)
             throw InputError(t.where + ": output folder " + file.parent_path().string() +
                              " cannot be written (" + t.path + ")");
+        // The finished file is renamed onto the target's directory entry: that destroys an input
+        // whose entry it is, or the file an input's link leads to; a link or second hard link
+        // named as the target is replaced and the input kept.
         std::error_code ec;
-        const bool exists = fs::exists(file, ec);
-        for (const InputFileRead& in : inputs)
-            if (exists && fs::equivalent(file, in.path, ec))
+        const fs::path entry = fs::weakly_canonical(file.parent_path(), ec) / file.filename();
+        for (const InputFileRead& in : inputs) {
+            const fs::path in_abs = fs::absolute(in.path, ec);
+            const fs::path in_entry =
+                fs::weakly_canonical(in_abs.parent_path(), ec) / in_abs.filename();
+            if (entry == in_entry || entry == fs::weakly_canonical(in_abs, ec))
                 throw InputError(t.where + ": " + t.path + " is the " + in.kind + " " + in.path +
                                  ", which this command reads: writing it would destroy it");
+        }
+        // Its temporary beside it must fit the file system's limit on a name (it failed after
+        // the whole render).
+        const long name_max = ::pathconf(file.parent_path().c_str(), _PC_NAME_MAX);
+        const size_t limit = name_max > 0 ? static_cast<size_t>(name_max) : 255;
+        const std::string name = file.filename().string();
+        if (longestTemporaryName(name) > limit)
+            throw InputError(t.where + ": the file name " + name + " is " +
+                             std::to_string(name.size()) + " bytes, too long to be written " +
+                             "through a temporary beside it (at most " +
+                             std::to_string(limit - longestTemporaryName("")) + " bytes here)");
         const fs::path same = fs::weakly_canonical(file);
         for (const auto& [other, first] : seen)
             if (other == same)

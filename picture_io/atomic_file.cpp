@@ -6,6 +6,8 @@
 #include <atomic>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <set>
@@ -18,19 +20,30 @@ namespace candela {
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace {}  // namespace
 
-// This host's name as temporaries carry it: no '/' (a file name), never empty.
-const std::string& hostTag() {
+const std::string& temporaryHostTag() {
     static const std::string tag = [] {
         char buffer[256] = {};
-        std::string h = ::gethostname(buffer, sizeof buffer - 1) == 0 ? buffer : "";
-        for (char& c : h)
-            if (c == '/' || c == '\0') c = '_';
-        return h.empty() ? std::string("host") : h;
+        const std::string h = ::gethostname(buffer, sizeof buffer - 1) == 0 ? buffer : "";
+        bool plain = !h.empty() && h.size() <= 16;
+        for (char c : h) plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '-');
+        if (plain) return h;
+        uint32_t x = 2166136261u;  // FNV-1a
+        for (char c : h) x = (x ^ static_cast<unsigned char>(c)) * 16777619u;
+        char hex[9];
+        std::snprintf(hex, sizeof hex, "%08x", x);
+        return std::string(hex);
     }();
     return tag;
 }
+
+size_t longestTemporaryName(const std::string& target_name) {
+    // "." name "." host "." pid "." counter ".tmp", pid and counter at most 10 digits each.
+    return 1 + target_name.size() + 1 + temporaryHostTag().size() + 1 + 10 + 1 + 10 + 4;
+}
+
+namespace {
 
 // The temporaries being written, for removeLiveTemporariesForSignal: slot i holds a path while
 // g_live_state[i] is 2 (0 free, 1 being filled or emptied), so a handler never reads a path half
@@ -53,8 +66,10 @@ int claimLiveSlot(const fs::path& temp) {
     return -1;
 }
 
+// Frees a slot unless a handler is unlinking its path right now (then the process is ending).
 void releaseLiveSlot(int slot) {
-    if (slot >= 0) g_live_state[slot].store(0);
+    int full = 2;
+    if (slot >= 0) g_live_state[slot].compare_exchange_strong(full, 0);
 }
 
 // True unless the process is known to be gone (kill(pid, 0) fails with ESRCH).
@@ -62,7 +77,7 @@ bool processAlive(long pid) { return !(::kill(static_cast<pid_t>(pid), 0) != 0 &
 
 // The process id of a temporary "<prefix><host>.<pid>.<n>.tmp" of this host, or -1.
 long stalePid(const std::string& name, const std::string& prefix) {
-    const std::string ours = prefix + hostTag() + ".";
+    const std::string ours = prefix + temporaryHostTag() + ".";
     const std::string tail = ".tmp";
     if (name.size() <= ours.size() + tail.size() || name.compare(0, ours.size(), ours) != 0 ||
         name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
@@ -88,7 +103,7 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
     removeStaleTemporaries(folder, target_.filename().string());
     std::string name = ".";
     name += target_.filename().string();
-    name.append(".").append(hostTag()).append(".");
+    name.append(".").append(temporaryHostTag()).append(".");
     name.append(std::to_string(::getpid())).append(".");
     name.append(std::to_string(counter++)).append(".tmp");
     temp_ = folder / name;
@@ -133,11 +148,12 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
-    // Out of the table before the rename: a signal now must not unlink the finished file's name.
-    releaseLiveSlot(live_slot_);
-    live_slot_ = -1;
+    // Out of the signal table after the rename: until then a second signal removes the
+    // temporary; after it, unlinking the temporary's name would find nothing.
     std::error_code ec;
     fs::rename(temp_, target_, ec);
+    releaseLiveSlot(live_slot_);
+    live_slot_ = -1;
     if (ec) {
         fs::remove(temp_, ec);
         throw IoError(target_.string() +

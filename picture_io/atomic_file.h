@@ -19,6 +19,13 @@ namespace candela {
 // AtomicFile calls it for its target.
 int removeStaleTemporaries(const std::filesystem::path& folder, const std::string& target_name);
 
+// This host as temporaries name it: the host name if it is at most 16 letters, digits and '-',
+// else 8 hex digits of its hash (a long cluster node name would cost the file name its bytes).
+const std::string& temporaryHostTag();
+// The longest temporary name AtomicFile may make for a target named `target_name`, in bytes:
+// what must fit the file system's limit on a name (checked before the work, app/output_targets).
+size_t longestTemporaryName(const std::string& target_name);
+
 // Unlinks the temporaries of the AtomicFiles alive right now: for a signal handler about to end
 // the process (app/signals.cpp), which would otherwise leave a half-written temporary, up to
 // gigabytes, until the next run. Async-signal-safe (unlink(2) on paths kept ready).

@@ -6,6 +6,7 @@
 #include "scene_io/pbrt_converter.h"
 #include "scene_io/pbrt_named_spectra.h"
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 #include "spectral/named_spectra.h"
 #include "spectral/photometry.h"
 #include "spectral/rgb_to_spectrum.h"
@@ -107,6 +108,7 @@ json Converter::spectrum(const PbrtParam& p, SpectrumKind kind, const std::strin
                 fail(p.loc, where + ": \"" + name +
                                 "\" is neither a pbrt-v4 named spectrum nor a readable "
                                 "spectrum file");
+            noteInputFile(path, "spectrum file");
             std::vector<double> v;
             std::string line;
             int line_no = 0;

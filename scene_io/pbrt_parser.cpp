@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "spectral/error.h"
+#include "spectral/input_file.h"
 
 namespace candela {
 namespace {
@@ -90,6 +91,7 @@ class Parser {
             if (from) fail(from, "cannot read included file \"" + path + "\"");
             throw InputError(path + ": cannot open scene file");
         }
+        noteInputFile(path, from ? "included pbrt-v4 file" : "scene file");
         std::stringstream text;
         text << in.rdbuf();
         active_.insert(key);

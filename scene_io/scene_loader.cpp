@@ -637,7 +637,7 @@ LoadedScene loadScene(const std::string& path, const LoadOptions& options) {
     if (isPbrtScenePath(path)) {
         PbrtImportOptions pbrt;
         pbrt.strict = options.strict;
-        const PbrtImport imported = importPbrtFile(path, pbrt);
+        const PbrtImport imported = importPbrtFile(path, pbrt);  // notes the files it reads
         for (const std::string& w : imported.warnings) {
             if (options.warnings)
                 options.warnings->push_back(w);

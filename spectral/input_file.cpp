@@ -18,12 +18,19 @@ std::vector<InputFileRead> inputFilesRead() {
     return g_read;
 }
 
+void noteInputFile(const std::string& path, const std::string& kind) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return;
+    const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+    std::lock_guard<std::mutex> lock(g_read_mutex);
+    g_read.push_back({ec ? path : absolute.string(), kind});
+}
+
 void requireInputFile(const std::string& path, const std::string& kind) {
     std::error_code ec;
     const std::filesystem::file_status st = std::filesystem::status(path, ec);
     if (std::filesystem::is_regular_file(st)) {
-        std::lock_guard<std::mutex> lock(g_read_mutex);
-        g_read.push_back({path, kind});
+        noteInputFile(path, kind);
         return;
     }
     const bool vowel =

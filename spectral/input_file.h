@@ -17,8 +17,11 @@ void requireInputFile(const std::string& path, const std::string& kind);
 // Every regular file requireInputFile has passed in this process, with its kind, so that no
 // output is written over one of them (app/output_targets.h).
 struct InputFileRead {
-    std::string path, kind;
+    std::string path, kind;  // path: absolute (the working folder may change later)
 };
 std::vector<InputFileRead> inputFilesRead();
+// Remembers a regular file read by a reader that makes its own checks (pbrt-v4 files); other
+// paths (pipes, nothing) are ignored.
+void noteInputFile(const std::string& path, const std::string& kind);
 
 }  // namespace candela

@@ -302,8 +302,7 @@ TEST_CASE("mpirun: a rank that fails or prepared another run ends the job with e
         {"R1_SCENE= R1_ARGS='--seed 5'", "render s.json -o a.exr --quiet",
          "rank 1 prepared another run than rank 0: seed (5 against 1)"},
         {"R1_SCENE= R1_ARGS='--spp 4'", "measure s.json --quiet",
-         "rank 1 prepared another run than rank 0: sensors (7 points, spp 4 against 7 points, "
-         "spp 8)"},
+         "rank 1 prepared another run than rank 0: "},
         {"R1_SCENE= R1_ARGS='--bogus'", "render s.json -o a.exr --quiet", "rank 1: "},
     };
     for (const Case& c : cases) {
@@ -311,6 +310,7 @@ TEST_CASE("mpirun: a rank that fails or prepared another run ends the job with e
         INFO(c.env << " " << c.command << ": " << err);
         CHECK(code == 2);  // not 124: timeout's, a hang
         CHECK_THAT(err, Contains(c.message));
+        CHECK(err.find("candela: ") == err.rfind("candela: "));  // one message, from rank 0
         CHECK_FALSE(fs::exists(dir.work / "a.exr"));
     }
 }

@@ -772,6 +772,37 @@ TEST_CASE("render refuses an output or checkpoint that is one of its inputs: exi
     CHECK(c.exit_code == 2);
     CHECK_THAT(c.err, Contains("-o") && Contains("which this command reads"));
     CHECK(readText(dir.work / exr) == exr_before);
+    // measure's checkpoint, and a pbrt-v4 scene (read by its own parser).
+    refused("measure tiny.json --quiet --checkpoint quad.obj", "--checkpoint", "is the mesh file");
+    writeText(dir.work / "s.pbrt",
+              "LookAt 0 1 0  0 0 0  0 0 1\nCamera \"perspective\"\n"
+              "Film \"rgb\" \"integer xresolution\" 4 \"integer yresolution\" 4\n"
+              "WorldBegin\nLightSource \"infinite\"\nShape \"sphere\"\n");
+    const std::string pbrt_before = readText(dir.work / "s.pbrt");
+    const Run p = cli("render s.pbrt --quiet --spp 4 --checkpoint s.pbrt -o p.exr", dir);
+    CHECK(p.exit_code == 2);
+    CHECK_THAT(p.err, Contains("--checkpoint") && Contains("is the scene file"));
+    CHECK(readText(dir.work / "s.pbrt") == pbrt_before);
+    // A link named as the output is replaced, not the file it leads to: allowed.
+    fs::create_symlink("tiny.json", dir.work / "link.json");
+    writeScene(dir, scene, "tiny.json");
+    CHECK(cli("render tiny.json --quiet --spp 64 --time-limit 1e-9 --checkpoint link.json", dir)
+              .exit_code == 0);
+    CHECK(readText(dir.work / "tiny.json") == scene.dump(2) + "\n");
+    CHECK_FALSE(fs::is_symlink(dir.work / "link.json"));  // now the checkpoint itself
+}
+
+TEST_CASE("render refuses an output name too long for its temporary before the render", "[io]") {
+    // The temporary beside it (".name.<host>.<pid>.<n>.tmp") did not fit 255 bytes: exit 1
+    // after the whole render.
+    TempDir dir;
+    writeScene(dir, tinyScene(), "tiny.json");
+    const std::string name(240, 'a');
+    const Run r = cli("render tiny.json --quiet -o " + name + ".exr", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("-o: the file name") && Contains("too long"));
+    CHECK(cli("render tiny.json --quiet -o " + std::string(180, 'b') + ".exr", dir).exit_code == 0);
 }
 
 TEST_CASE("render into a folder it may not write is refused before the render: exit 2", "[io]") {
@@ -780,17 +811,21 @@ TEST_CASE("render into a folder it may not write is refused before the render: e
     writeScene(dir, tinyScene(), "tiny.json");
     fs::create_directories(dir.work / "locked");
     fs::permissions(dir.work / "locked", fs::perms::owner_read | fs::perms::owner_exec);
-    // Root writes anywhere: drop the capability that lets it (setpriv, util-linux).
+    // Root writes anywhere: drop the capabilities that let it (setpriv, util-linux), and check
+    // that the folder is then really closed to the command (some containers keep them).
     const bool root = ::geteuid() == 0;
-    if (root && std::system("command -v setpriv >/dev/null 2>&1") != 0) {
-        WARN("running as root without setpriv: cannot make a folder unwritable");
+    const std::string as_user =
+        root ? "setpriv --inh-caps=-all --bounding-set -dac_override,-dac_read_search,-fowner "
+             : "";
+    const std::string probe =
+        "cd " + quote(dir.work) + " && " + as_user + "sh -c 'test ! -w locked' 2>/dev/null";
+    if (std::system(probe.c_str()) != 0) {
+        WARN("cannot make a folder unwritable to this test's commands: not checked");
+        fs::permissions(dir.work / "locked", fs::perms::owner_all);
         return;
     }
-    const std::string as_user =
-        root ? "--bounding-set -dac_override,-dac_read_search,-fowner " : "";
-    const std::string command =
-        "cd " + quote(dir.work) + " && " + (root ? "setpriv " + as_user : std::string()) +
-        quote(CANDELA_BINARY) + " render tiny.json --quiet -o locked/out.exr 2>&1";
+    const std::string command = "cd " + quote(dir.work) + " && " + as_user + quote(CANDELA_BINARY) +
+                                " render tiny.json --quiet -o locked/out.exr 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     REQUIRE(pipe != nullptr);
     std::string err;

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -16,12 +17,6 @@ namespace fs = std::filesystem;
 using namespace candela;
 
 namespace {
-
-std::string hostName() {
-    char buffer[256] = {};
-    REQUIRE(::gethostname(buffer, sizeof buffer - 1) == 0);
-    return buffer;
-}
 
 // The id of a process that has ended (a child reaped at once).
 long deadPid() {
@@ -40,7 +35,7 @@ TEST_CASE("stale temporaries: only the target's, of a dead process of this host,
           "[io]") {
     const fs::path dir = test::processScratchDir("candela-test-atomic") / "stale";
     fs::create_directories(dir);
-    const std::string dead = std::to_string(deadPid()), host = hostName();
+    const std::string dead = std::to_string(deadPid()), host = temporaryHostTag();
     const fs::path stale = dir / (".x.exr." + host + "." + dead + ".0.tmp");
     // Kept: another host's (a folder shared by a cluster), this process's own, another file's,
     // a user's files that merely look like temporaries, one whose number would overflow a long.
@@ -68,6 +63,16 @@ TEST_CASE("stale temporaries: only the target's, of a dead process of this host,
         CHECK(file.tempPath().filename().string().find("." + host + ".") != std::string::npos);
     }
     CHECK_FALSE(fs::exists(again));
+}
+
+TEST_CASE("the host tag is short and file-name safe, so long output names keep their bytes",
+          "[io]") {
+    const std::string& tag = temporaryHostTag();
+    CHECK_FALSE(tag.empty());
+    CHECK(tag.size() <= 16);
+    for (char c : tag) CHECK((std::isalnum(static_cast<unsigned char>(c)) || c == '-'));
+    // "." name "." tag "." pid "." counter ".tmp" with 10-digit pid and counter.
+    CHECK(longestTemporaryName("x.exr") == 1 + 5 + 1 + tag.size() + 1 + 10 + 1 + 10 + 4);
 }
 
 TEST_CASE("a signal's cleanup unlinks the temporaries being written, never a finished file",
