@@ -5,14 +5,11 @@
 #include <vector>
 
 #include "picture_io/image_file.h"
-#include "picture_io/image_pyramid.h"
 
 namespace candela {
 
 // oiio_read.cpp
 std::string oiioReadImage(const std::string& path, const std::vector<unsigned char>* bytes,
                           ImageFile* out);
-// oiio_resize.cpp
-std::string oiioBoxHalve(const RgbLevel& below, RgbLevel* above);
 
 }  // namespace candela

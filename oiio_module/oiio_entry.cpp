@@ -7,7 +7,6 @@ candela_oiio_module() {
     static const candela::OiioModuleApi api = [] {
         candela::OiioModuleApi a;
         a.read_image = &candela::oiioReadImage;
-        a.box_halve = &candela::oiioBoxHalve;
         return a;
     }();
     return &api;

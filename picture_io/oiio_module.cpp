@@ -44,8 +44,7 @@ const OiioModuleApi* load(std::string* error) {
         return nullptr;
     }
     const OiioModuleApi* api = entry();
-    if (!api || api->abi_version != OiioModuleApi::kAbiVersion || !api->read_image ||
-        !api->box_halve) {
+    if (!api || api->abi_version != OiioModuleApi::kAbiVersion || !api->read_image) {
         *error = "the OpenImageIO module " + path + " is of another version (rebuild it)";
         dlclose(handle);
         return nullptr;

@@ -13,21 +13,18 @@
 #include <vector>
 
 #include "picture_io/image_file.h"
-#include "picture_io/image_pyramid.h"
 
 namespace candela {
 
 // The module's entry points. Each returns "" on success, else the error message (the caller
 // adds the kind of error). Built by the same compiler and standard library as its callers.
 struct OiioModuleApi {
-    static constexpr int kAbiVersion = 1;
+    static constexpr int kAbiVersion = 2;  // 2: the MIP step moved out (image_pyramid.cpp)
     int abi_version = kAbiVersion;
     // An image file (bytes null) or an encoded image in memory named `path`, as image_file.h
     // describes.
     std::string (*read_image)(const std::string& path, const std::vector<unsigned char>* bytes,
                               ImageFile* out) = nullptr;
-    // Level `below` halved with a box filter, as image_pyramid.h describes.
-    std::string (*box_halve)(const RgbLevel& below, RgbLevel* above) = nullptr;
 };
 
 // The entry points, loading the module on the first call (thread-safe). IoError naming the

@@ -1,5 +1,5 @@
-// MIP pyramids (picture_io/image_pyramid.h): each level's texel is the box mean of the 2 x 2
-// texels below it, checked against means worked out by hand.
+// MIP pyramids (picture_io/image_pyramid.h): each level's texel is the area mean of the texels
+// below it, checked against means worked out by hand.
 #include <catch2/catch.hpp>
 
 #include "picture_io/image_pyramid.h"
@@ -74,4 +74,26 @@ TEST_CASE("MIP pyramid of a non-square image halves each side down to 1 x 1", "[
     CHECK(odd[1].height == 1);
     CHECK(at(odd[1], 1, 0, 2) == Approx(0.7).margin(1e-6));
     CHECK(at(odd[2], 0, 0, 0) == Approx(0.7).margin(1e-6));
+}
+
+TEST_CASE("MIP pyramid of odd sizes: area-weighted, every level keeps the image's mean",
+          "[analytic]") {
+    // R = x + 10 y on 5 x 3 (mean 12). 5 -> 2: texel 0 covers [0, 2.5), the third column half,
+    // (0 + 1 + 0.5 * 2) / 2.5 = 0.8 in x, and texel 1 (0.5 * 2 + 3 + 4) / 2.5 = 3.2; 3 -> 1
+    // averages the rows, 10 in y. OpenImageIO's box resize weighted whole texels by where their
+    // centres fell: the 1 x 1 level of a 5 x 3 noise texture was 11% off its mean.
+    const auto levels = buildBoxPyramid(
+        image(5, 3, [](int x, int y, int) { return static_cast<float>(x + 10 * y); }));
+    REQUIRE(levels.size() == 3);
+    REQUIRE(levels[1].width == 2);
+    REQUIRE(levels[1].height == 1);
+    CHECK(at(levels[1], 0, 0, 0) == Approx(10.8).margin(1e-5));
+    CHECK(at(levels[1], 1, 0, 1) == Approx(13.2).margin(1e-5));
+    CHECK(at(levels[2], 0, 0, 2) == Approx(12.0).margin(1e-5));
+    // 7 x 7 -> 3 x 3 -> 1 x 1: the top is the mean of all 49 texels of x^2 y, 13 * 3 (x^2 over
+    // 0 .. 6 averages 91 / 7).
+    const auto seven = buildBoxPyramid(
+        image(7, 7, [](int x, int y, int) { return static_cast<float>(x * x * y); }));
+    REQUIRE(seven.size() == 3);
+    CHECK(at(seven[2], 0, 0, 0) == Approx(13.0 * 3.0).margin(1e-4));
 }
