@@ -39,9 +39,12 @@ void Converter::texture(const PbrtStatement& st) {
         }
         std::string ext = fs::path(file).extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-        const bool eight_bit =
-            ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tga" || ext == ".bmp";
-        std::string encoding = p.getString("encoding", eight_bit ? "sRGB" : "linear");
+        // As pbrt-v4's Image::Read: only PNG follows "encoding" (default sRGB); EXR, PFM and HDR
+        // are linear and the formats it reads through stb_image (JPEG, TGA, BMP, ...) sRGB,
+        // whatever the parameter says.
+        const bool linear_format = ext == ".exr" || ext == ".pfm" || ext == ".hdr";
+        const std::string stated = p.getString("encoding", "sRGB");
+        std::string encoding = ext == ".png" ? stated : linear_format ? "linear" : "sRGB";
         if (encoding != "sRGB" && encoding != "linear") {
             unsupported("texture encoding", st.loc,
                         "Texture encoding \"" + encoding + "\" (sRGB or linear only)");

@@ -94,8 +94,24 @@ std::optional<json> Converter::rectangleOf(const Vec3& o, const Vec3& eu, const 
 
 void Converter::triangles(Params& p, const PbrtStatement& st, const GraphicsState& g,
                           const PbrtMatrix& m, std::vector<Vec3> P, std::vector<int> idx,
-                          const std::vector<double>& uv, std::vector<Vec3> N,
+                          std::vector<double> uv, std::vector<Vec3> N,
                           const PbrtLocation* instance_loc) {
+    if (uv.empty() && materialIsTextured(g)) {
+        // pbrt-v4 gives a triangle without uv the uv (0, 0), (1, 0), (1, 1) at its vertices in
+        // their given order (shapes.h, Triangle::InteractionFromIntersection): a texture maps
+        // onto every triangle once. Per triangle, so each triangle gets vertices of its own.
+        std::vector<Vec3> P3, N3;
+        std::vector<int> idx3;
+        for (size_t k = 0; k < idx.size(); ++k) {
+            P3.push_back(P[idx[k]]);
+            if (!N.empty()) N3.push_back(N[idx[k]]);
+            idx3.push_back(static_cast<int>(k));
+            const int corner = static_cast<int>(k % 3);
+            uv.push_back(corner == 0 ? 0.0 : 1.0);
+            uv.push_back(corner == 2 ? 1.0 : 0.0);
+        }
+        P = std::move(P3), N = std::move(N3), idx = std::move(idx3);
+    }
     for (Vec3& v : P) v = m.point(v);
     for (Vec3& n : N) n = normalize(m.normal(n));
     const bool flip = g.reverse_orientation != m.swapsHandedness();
@@ -270,7 +286,7 @@ void Converter::shape(const PbrtStatement& st, const GraphicsState& g, const Pbr
             Vec3 n = cross(eu, ev);
             if (flip) n = -n;
             const double size = std::max({length(eu), length(ev), 1e-300});
-            const bool textured = materialIsTextured(state) && !uv.empty();
+            const bool textured = materialIsTextured(state);
             if (!textured && N.empty() && length(p00 + p11 - p10 - p01) <= 1e-9 * size) {
                 if (auto r = rectangleOf(p00, eu, ev, n)) {
                     addShape(*r, state, st, length(cross(eu, ev)), instance_loc);
@@ -280,6 +296,15 @@ void Converter::shape(const PbrtStatement& st, const GraphicsState& g, const Pbr
             if (length(p00 + p11 - p10 - p01) > 1e-9 * size)
                 unsupported("curved bilinear", st.loc, "a non-planar bilinear patch",
                             "approximated by two triangles");
+            if (textured && uv.empty()) {
+                // pbrt-v4's patch without uv is parameterised by its corners: (0, 0) at p00,
+                // (1, 0) at p10, (0, 1) at p01, (1, 1) at p11 (shapes.h, BilinearPatch).
+                std::vector<Vec3> corners = {P[i00], P[i10], P[i01], P[i11]}, corner_normals;
+                if (!N.empty()) corner_normals = {N[i00], N[i10], N[i01], N[i11]};
+                triangles(p, st, state, m, corners, {0, 1, 3, 0, 3, 2}, {0, 0, 1, 0, 0, 1, 1, 1},
+                          corner_normals, instance_loc);
+                continue;
+            }
             std::vector<int> tri = {i00, i10, i11, i00, i11, i01};
             triangles(p, st, state, m, P, tri, uv, N, instance_loc);
         }
@@ -310,7 +335,15 @@ void Converter::shape(const PbrtStatement& st, const GraphicsState& g, const Pbr
                 N.assign(P.size(), Vec3(0, 0, 0));
                 for (size_t k = 0; k < idx.size(); ++k) N[idx[k]] = mesh.corner_normals[k];
             }
-            triangles(p, st, state, m, P, idx, {}, N, instance_loc);
+            std::vector<double> uv;  // per vertex, from the corners likewise
+            if (!mesh.corner_uv.empty()) {
+                uv.assign(2 * P.size(), 0.0);
+                for (size_t k = 0; k < idx.size(); ++k) {
+                    uv[2 * idx[k]] = mesh.corner_uv[2 * k];
+                    uv[2 * idx[k] + 1] = mesh.corner_uv[2 * k + 1];
+                }
+            }
+            triangles(p, st, state, m, P, idx, uv, N, instance_loc);
             return;
         }
         if (state.reverse_orientation != m.swapsHandedness())

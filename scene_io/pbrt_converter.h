@@ -237,7 +237,7 @@ class Converter {
     static std::optional<json> rectangleOf(const Vec3& o, const Vec3& eu, const Vec3& ev,
                                            const Vec3& want_normal);
     void triangles(Params& p, const PbrtStatement& st, const GraphicsState& g, const PbrtMatrix& m,
-                   std::vector<Vec3> P, std::vector<int> idx, const std::vector<double>& uv,
+                   std::vector<Vec3> P, std::vector<int> idx, std::vector<double> uv,
                    std::vector<Vec3> N, const PbrtLocation* instance_loc);
     static bool hasPower(const PbrtStatement& st);
     bool materialIsTextured(const GraphicsState& g) const;

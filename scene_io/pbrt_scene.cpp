@@ -251,7 +251,14 @@ void Converter::finishCamera() {
     const PbrtStatement& st = *camera_;
     Params p(*this, st, nullptr, "Camera \"perspective\"");
     const double fov = p.getFloat("fov", 90);
-    const double aspect = p.getFloat("frameaspectratio", film_width_ / film_height_);
+    // A frame aspect other than the film's stretches pbrt-v4's pixels; Candela's are square.
+    const double aspect = film_width_ / film_height_;
+    const double frame_aspect = p.getFloat("frameaspectratio", aspect);
+    if (std::abs(frame_aspect - aspect) > 1e-6 * aspect)
+        unsupported("frameaspectratio", st.loc,
+                    "Camera frameaspectratio " + std::to_string(frame_aspect) +
+                        " other than the film's " + std::to_string(aspect) + " (non-square pixels)",
+                    "the film's used");
     if (p.getFloat("lensradius", 0) > 0)
         unsupported("lensradius", st.loc, "Camera lensradius (depth of field)");
     p.findTyped("focaldistance", {"float"});

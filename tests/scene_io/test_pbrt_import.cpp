@@ -136,6 +136,100 @@ TEST_CASE("pbrt import: unsupported input is reported once per kind with file an
     CHECK(errorOf([&] { importText(text, true); }).rfind("test.pbrt:2: LightSource", 0) == 0);
 }
 
+TEST_CASE("pbrt import: a texture's encoding is read as pbrt-v4 reads it, by the file's format",
+          "[pbrt]") {
+    // pbrt-v4's Image::Read (util/image.cpp) passes "encoding" to its PNG reader only: EXR, PFM
+    // and HDR are linear, and what it reads through stb_image (JPEG, TGA, BMP) sRGB, whatever
+    // the parameter says. Candela decoded an EXR texel of 0.196 as sRGB (0.032), 4 700 sigma.
+    auto encodingOf = [](const std::string& file, const std::string& stated) {
+        const std::string parameter =
+            stated.empty() ? "" : " \"string encoding\" \"" + stated + "\"";
+        const PbrtImport got = importText(
+            "WorldBegin\nTexture \"t\" \"spectrum\" \"imagemap\" \"string filename\" \"" + file +
+            "\"" + parameter +
+            "\nMaterial \"diffuse\" \"texture reflectance\" \"t\"\n"
+            "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0] \"point2 uv\" "
+            "[0 0 1 0 0 1] \"integer indices\" [0 1 2]\n");
+        INFO(file << " " << stated);
+        CHECK(got.warnings.empty());
+        return got.scene["materials"]["material_1"]["albedo"]["encoding"].get<std::string>();
+    };
+    CHECK(encodingOf("grey.png", "") == "sRGB");
+    CHECK(encodingOf("grey.png", "linear") == "linear");
+    CHECK(encodingOf("pbrt-v4_cornell_spectral.exr", "") == "linear");
+    CHECK(encodingOf("pbrt-v4_cornell_spectral.exr", "sRGB") == "linear");
+    CHECK(encodingOf("../checker64.jpg", "linear") == "sRGB");
+}
+
+TEST_CASE("pbrt import: a frame aspect ratio other than the film's is reported, not dropped",
+          "[pbrt]") {
+    // pbrt-v4 (cameras.cpp) stretches a [-1, 1]^2 screen window over a 64 x 32 film for
+    // frameaspectratio 1: non-square pixels, 30 degrees both ways. Candela's pixels are square:
+    // the film's aspect holds, fov 30 on the shorter side, 2 atan(2 tan 15 deg) = 56.3736 across.
+    auto camera = [](const std::string& frame) {
+        return importText("LookAt 0 0 5  0 0 0  0 1 0\nCamera \"perspective\" \"float fov\" 30" +
+                          frame +
+                          "\nFilm \"rgb\" \"integer xresolution\" 64 \"integer yresolution\" 32"
+                          "\nWorldBegin\n");
+    };
+    const PbrtImport square = camera(" \"float frameaspectratio\" 1");
+    REQUIRE(square.warnings.size() == 1);
+    CHECK(square.warnings[0].find("frameaspectratio 1.000000 other than the film's 2.000000") !=
+          std::string::npos);
+    CHECK(square.scene["camera"]["fov_deg"].get<double>() == Approx(56.3736).epsilon(1e-5));
+    const PbrtImport same = camera(" \"float frameaspectratio\" 2");
+    CHECK(same.warnings.empty());
+    CHECK(same.scene["camera"]["fov_deg"].get<double>() == Approx(56.3736).epsilon(1e-5));
+    CHECK(errorOf([&] {
+              importText(
+                  "Camera \"perspective\" \"float frameaspectratio\" 1\nFilm \"rgb\" "
+                  "\"integer xresolution\" 64 \"integer yresolution\" 32\nWorldBegin\n",
+                  true);
+          }).find("frameaspectratio") != std::string::npos);
+}
+
+TEST_CASE("pbrt import: textured shapes without uv take pbrt-v4's default uv", "[pbrt]") {
+    // They were refused ("needs texture coordinates"). pbrt-v4: a triangle's vertices get
+    // (0, 0), (1, 0), (1, 1) in their given order; a bilinear patch is parameterised by its
+    // corners p00 (0, 0), p10 (1, 0), p01 (0, 1), p11 (1, 1).
+    const std::string textured =
+        "WorldBegin\nTexture \"t\" \"spectrum\" \"imagemap\" \"string filename\" "
+        "\"grey.png\"\nMaterial \"diffuse\" \"texture reflectance\" \"t\"\n";
+    const PbrtImport tri =
+        importText(textured +
+                   "Shape \"trianglemesh\" \"point3 P\" [0 0 0 1 0 0 1 1 0 0 1 0] "
+                   "\"integer indices\" [0 1 2 0 2 3]\n");
+    CHECK(tri.warnings.empty());
+    REQUIRE(tri.scene["shapes"].size() == 1);
+    const json& mesh = tri.scene["shapes"][0];
+    CHECK(mesh["type"] == "mesh");
+    CHECK(mesh["positions"].size() == 18);  // 6 vertices: each triangle its own
+    CHECK(mesh["uv"] == json::parse("[0, 0, 1, 0, 1, 1, 0, 0, 1, 0, 1, 1]"));
+    const PbrtImport patch =
+        importText(textured +
+                   "Shape \"bilinearmesh\" \"point3 P\" [0 0 0 2 0 0 0 1 0 2 1 0] "
+                   "\"integer indices\" [0 1 2 3]\n");
+    CHECK(patch.warnings.empty());
+    REQUIRE(patch.scene["shapes"].size() == 1);
+    const json& quad = patch.scene["shapes"][0];
+    CHECK(quad["type"] == "mesh");
+    // Corner k at (x, y) has uv (x / 2, y): p10 = (2, 0, 0) is (1, 0), p01 = (0, 1, 0) is (0, 1).
+    const size_t n = quad["positions"].size() / 3;
+    REQUIRE(quad["uv"].size() == 2 * n);
+    for (size_t k = 0; k < n; ++k) {
+        INFO("vertex " << k);
+        CHECK(quad["uv"][2 * k].get<double>() ==
+              Approx(quad["positions"][3 * k].get<double>() / 2));
+        CHECK(quad["uv"][2 * k + 1].get<double>() ==
+              Approx(quad["positions"][3 * k + 1].get<double>()));
+    }
+    // Untextured, the patch is still Candela's exact rectangle.
+    const PbrtImport plain = importText(
+        "WorldBegin\nShape \"bilinearmesh\" \"point3 P\" [0 0 0 2 0 0 0 1 0 2 1 0] "
+        "\"integer indices\" [0 1 2 3]\n");
+    CHECK(plain.scene["shapes"][0]["type"] == "rectangle");
+}
+
 TEST_CASE("pbrt import: imagemap filters map onto trilinear MIP mapping", "[pbrt]") {
     auto scene = [](const std::string& filter) {
         return "WorldBegin\nTexture \"t\" \"spectrum\" \"imagemap\" \"string filename\" "
