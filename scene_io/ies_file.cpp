@@ -205,7 +205,12 @@ IesFile parseIesText(const std::string& text, const std::string& source) {
     f.ballast_factor = r.number("ballast factor");
     if (!(f.ballast_factor > 0))
         r.failAt(at, "ballast factor must be positive, got " + fmt(f.ballast_factor));
-    f.future_use = r.number("future use");
+    at = r.line();
+    const bool old_format = f.version == "LM-63-1986" || f.version == "LM-63-1991";
+    f.ballast_lamp_factor = r.number(old_format ? "ballast-lamp photometric factor" : "future use");
+    if (old_format && !(f.ballast_lamp_factor > 0))
+        r.failAt(at, "ballast-lamp photometric factor must be positive, got " +
+                         fmt(f.ballast_lamp_factor));
     f.input_watts = r.number("input watts");
 
     const size_t expected = static_cast<size_t>(nv) + nh + static_cast<size_t>(nv) * nh;

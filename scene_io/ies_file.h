@@ -9,13 +9,16 @@
 //     lamps, lumens per lamp (-1 = absolute photometry), candela multiplier,
 //     number of vertical angles, number of horizontal angles, photometric type (1 C, 2 B, 3 A),
 //     units type (1 feet, 2 metres), width, length, height,
-//     ballast factor, future use (1986: ballast-lamp photometric factor), input watts,
+//     ballast factor, ballast-lamp photometric factor (1986, 1991; "future use" since 1995),
+//     input watts,
 //     vertical angles, horizontal angles, candela values (for each horizontal angle, all
 //     vertical angles).
 //
 // Intensity (LM-63-2002 section 3.15 and 3.21): I = candela value x candela multiplier x ballast
-// factor, in cd. The "future use" field is not applied (it is 1 or unused in every version since
-// 1991; Radiance's ies2rad multiplies it too, which for 1986 files only matters when it is not 1).
+// factor, in cd, and for LM-63-1986 and -1991 files also x their ballast-lamp photometric factor
+// (the IES's definition: the ratio of the luminaire's lumen output with the given ballast and
+// lamp to that with those photometered; Radiance's ies2rad multiplies it too). From 1995 on the
+// field is "future use" and not applied.
 // Bad input is an InputError "<file>: <problem>" (with "line N" where a value is at fault).
 #pragma once
 
@@ -40,13 +43,17 @@ struct IesFile {
     int units_type = 2;                        // 1 feet, 2 metres
     double width = 0, length = 0, height = 0;  // luminous opening, in units_type
     double ballast_factor = 1;
-    double future_use = 1;
+    double ballast_lamp_factor = 1;  // the field after the ballast factor, as read
     double input_watts = 0;
     std::vector<double> vertical_deg, horizontal_deg;
     std::vector<double> candela;  // as in the file, [h * vertical_deg.size() + v]
 
-    // The intensity table in cd: candela x candela_multiplier x ballast_factor.
-    double intensityFactor() const { return candela_multiplier * ballast_factor; }
+    // The intensity table in cd: candela x candela_multiplier x ballast_factor (x the
+    // ballast-lamp photometric factor of a 1986 or 1991 file).
+    double intensityFactor() const {
+        const bool applies = version == "LM-63-1986" || version == "LM-63-1991";
+        return candela_multiplier * ballast_factor * (applies ? ballast_lamp_factor : 1.0);
+    }
     PhotometricWeb web() const;
 };
 

@@ -252,3 +252,24 @@ TEST_CASE("bad IES distributions in a scene name lights[i].distribution", "[io]"
               "intensity": {"value": 1, "unit": "cd"}, "flux": {"value": 1, "unit": "lm"}})",
         "lights[0].flux", "exactly one");
 }
+
+TEST_CASE("the ballast-lamp photometric factor of 1986 and 1991 files multiplies, later not",
+          "[io]") {
+    // The field after the ballast factor: LM-63-1986 and -1991's ballast-lamp photometric factor
+    // (IES definition: the ratio of the luminaire's lumens with the given ballast and lamp to
+    // those photometered), "future use" from LM-63-1995 on. Candela ignored it in every version.
+    auto file = [](const std::string& version_line) {
+        return version_line + "TILT=NONE\n1 -1 2.0 1 1 1 2 0 0 0\n0.8 0.9 30\n0\n0\n100\n";
+    };
+    const IesFile old_1986 = parseIesText(file(""), "a.ies");
+    CHECK(old_1986.version == "LM-63-1986");
+    CHECK(old_1986.intensityFactor() == Approx(2.0 * 0.8 * 0.9));
+    CHECK(parseIesText(file("IESNA91\n"), "b.ies").intensityFactor() == Approx(2.0 * 0.8 * 0.9));
+    CHECK(parseIesText(file("IESNA:LM-63-1995\n"), "c.ies").intensityFactor() == Approx(2.0 * 0.8));
+    CHECK(parseIesText(file("IESNA:LM-63-2002\n"), "d.ies").intensityFactor() == Approx(2.0 * 0.8));
+    // In the old formats it is a factor, so it must be positive.
+    const std::string zero = "TILT=NONE\n1 -1 2.0 1 1 1 2 0 0 0\n0.8 0 30\n0\n0\n100\n";
+    CHECK_THROWS_WITH(parseIesText(zero, "z.ies"),
+                      Catch::Contains("z.ies") &&
+                          Catch::Contains("ballast-lamp photometric factor must be positive"));
+}
