@@ -300,6 +300,8 @@ class Loader {
         if (q == RadiometricQuantity::Flux) {
             // Lambertian emitter: flux = pi L A per emitting side.
             s = s.scaled(1.0 / (kPi * shape.area_m2() * (e.two_sided ? 2.0 : 1.0)));
+            // Its radiance: a tiny emitter of a large flux can exceed what W/nm did not.
+            checkSpectralAmount(ctx_, s, at.key(key), "W/m2/sr/nm", minNm(), maxNm());
         }
         e.radiance_W_m2_sr_nm = s;
         return e;

@@ -1,5 +1,6 @@
 #include "scene_io/scene_spectra.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -153,6 +154,39 @@ double equalAmountIntegral(const Spectrum& s, EqualAmount equal, double min_nm, 
     return 0.0;
 }
 
+void checkSpectralAmount(const SceneContext& ctx, const Spectrum& s, const JsonLoc& at,
+                         const char* unit, double min_nm, double max_nm) {
+    double peak = 0, at_nm = min_nm;
+    for (double l = min_nm; l <= max_nm + 1e-9; l += 1.0) {
+        const double v = std::abs(s(l));
+        if (!std::isfinite(v) || v > peak) peak = v, at_nm = l;
+        if (!std::isfinite(v)) break;
+    }
+    if (std::isfinite(peak) && peak <= kMaxSpectralAmount) return;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "%.3g %s at %g nm: beyond the %.0e %s the renderer's single-precision spectra "
+                  "hold (is the amount a typing error?)",
+                  peak, unit, at_nm, kMaxSpectralAmount, unit);
+    ctx.fail(at, text);
+}
+
+namespace {
+const char* spectralUnit(RadiometricQuantity q) {
+    switch (q) {
+        case RadiometricQuantity::Flux:
+            return "W/nm";
+        case RadiometricQuantity::Intensity:
+            return "W/sr/nm";
+        case RadiometricQuantity::Irradiance:
+            return "W/m2/nm";
+        case RadiometricQuantity::Radiance:
+            return "W/m2/sr/nm";
+    }
+    return "";
+}
+}  // namespace
+
 Spectrum lightAmountSpectrum(const SceneContext& ctx, const Spectrum& shape, RadiometricQuantity q,
                              const Amount& amount, const JsonLoc& amount_at, double min_nm,
                              double max_nm, const SpectrumOverride* override_spectrum) {
@@ -162,6 +196,7 @@ Spectrum lightAmountSpectrum(const SceneContext& ctx, const Spectrum& shape, Rad
     } catch (const InputError& e) {
         ctx.fail(amount_at, e.what());
     }
+    checkSpectralAmount(ctx, s, amount_at, spectralUnit(q), min_nm, max_nm);
     if (!override_spectrum) return s;
     // The replacement keeps the chosen amount of the light as written (W, lm, melanopic, PPF).
     const Spectrum& o = override_spectrum->shape;
@@ -175,7 +210,9 @@ Spectrum lightAmountSpectrum(const SceneContext& ctx, const Spectrum& shape, Rad
                                 equalAmountWhat(equal) + range + " to scale (--equal " +
                                 equalAmountName(equal) + ")");
     }
-    return o.scaled(target / current);
+    const Spectrum replaced = o.scaled(target / current);
+    checkSpectralAmount(ctx, replaced, amount_at, spectralUnit(q), min_nm, max_nm);
+    return replaced;
 }
 
 }  // namespace candela

@@ -62,7 +62,19 @@ struct SpectrumOverride {
         : shape(std::move(shape_)), equal(equal_) {}
 };
 
-// The light's spectral amount (per nm) from its `spectrum` and amount, with an optional override.
+// The largest spectral amount a light may have, in its own unit per nm (W/nm, W/sr/nm, W/m2/nm,
+// W/m2/sr/nm): 1e25, a million million times the sun's radiance. The renderer's spectra are single
+// precision (at most 3.4e38) and a path's throughput divides by densities: 1e42 lm on a panel
+// gave infinite pixels, exit 0.
+inline constexpr double kMaxSpectralAmount = 1e25;
+
+// InputError at `at` if s (per nm, in `unit`) exceeds kMaxSpectralAmount anywhere on the 1 nm
+// grid of [min_nm, max_nm], or is not finite there.
+void checkSpectralAmount(const SceneContext& ctx, const Spectrum& s, const JsonLoc& at,
+                         const char* unit, double min_nm, double max_nm);
+
+// The light's spectral amount (per nm) from its `spectrum` and amount, with an optional override;
+// checked by checkSpectralAmount.
 Spectrum lightAmountSpectrum(const SceneContext& ctx, const Spectrum& shape, RadiometricQuantity q,
                              const Amount& amount, const JsonLoc& amount_at, double min_nm,
                              double max_nm, const SpectrumOverride* override_spectrum);

@@ -546,6 +546,30 @@ TEST_CASE("render bad input: a light with two amounts", "[io]") {
     expectBadInput(dir, "render tiny.json --quiet", {"tiny.json:", "lights[1]"});
 }
 
+TEST_CASE("render bad input: a light too bright for single-precision spectra", "[io]") {
+    // 1e42 lm on a panel rendered 999 infinite pixels, exit 0. Limit 1e25 per nm in the light's
+    // own unit; the sun is about 2e7 W/m2/sr/nm.
+    TempDir dir;
+    json scene = tinyScene();
+    scene["lights"][1]["intensity"] = {{"value", 1e40}, {"unit", "cd"}};
+    writeScene(dir, scene, "tiny.json");
+    expectBadInput(dir, "render tiny.json --quiet",
+                   {"tiny.json:", "lights[1].intensity", "W/sr/nm", "single-precision"});
+    // A small emitter of a large flux: its radiance, W/nm / (pi A), is what overflows.
+    scene = tinyScene();
+    scene["shapes"][1]["emission"] = {{"spectrum", "D65"},
+                                      {"flux", {{"value", 1e24}, {"unit", "W"}}}};
+    scene["shapes"][1]["radius"] = 1e-9;
+    writeScene(dir, scene, "tiny.json");
+    expectBadInput(dir, "render tiny.json --quiet",
+                   {"tiny.json:", "shapes[1].emission.flux", "W/m2/sr/nm"});
+    // 1e6 cd is a stadium floodlight: fine.
+    scene = tinyScene();
+    scene["lights"][1]["intensity"] = {{"value", 1e6}, {"unit", "cd"}};
+    writeScene(dir, scene, "tiny.json");
+    CHECK(cli("render tiny.json --quiet", dir).exit_code == 0);
+}
+
 TEST_CASE("render bad input: a mesh file that does not exist", "[io]") {
     TempDir dir;
     json scene = tinyScene();
