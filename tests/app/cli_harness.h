@@ -49,11 +49,12 @@ inline std::string quote(const fs::path& p) {
     return s;
 }
 
-// Runs `candela ARGS` in dir.work with no standard input.
-inline Run cli(const std::string& args, const TempDir& dir) {
+// Runs `candela ARGS` in dir.work with no standard input; `prefix` goes before the binary (a
+// wrapper such as setpriv).
+inline Run cli(const std::string& args, const TempDir& dir, const std::string& prefix = "") {
     const fs::path err = dir.root / "stderr.txt";
-    const std::string command = "cd " + quote(dir.work) + " && " + quote(CANDELA_BINARY) + " " +
-                                args + " 2>" + quote(err) + " </dev/null";
+    const std::string command = "cd " + quote(dir.work) + " && " + prefix + quote(CANDELA_BINARY) +
+                                " " + args + " 2>" + quote(err) + " </dev/null";
     FILE* pipe = popen(command.c_str(), "r");
     REQUIRE(pipe != nullptr);
     std::string out;

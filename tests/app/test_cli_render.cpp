@@ -6,7 +6,6 @@
 // lux maps: test_cli_sensors.cpp). Bad input must exit 2 with one message naming the file (and key
 // path and line) and leave no file behind, not even a temporary; other failures exit 1.
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -848,18 +847,11 @@ TEST_CASE("render into a folder it may not write is refused before the render: e
         fs::permissions(dir.work / "locked", fs::perms::owner_all);
         return;
     }
-    const std::string command = "cd " + quote(dir.work) + " && " + as_user + quote(CANDELA_BINARY) +
-                                " render tiny.json --quiet -o locked/out.exr 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    std::string err;
-    char buffer[4096];
-    for (size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) err.append(buffer, n);
-    const int status = pclose(pipe);
+    const Run r = cli("render tiny.json --quiet -o locked/out.exr", dir, as_user);
     fs::permissions(dir.work / "locked", fs::perms::owner_all);
-    INFO(err);
-    CHECK(WEXITSTATUS(status) == 2);
-    CHECK_THAT(err, Contains("-o: output folder") && Contains("cannot be written"));
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("-o: output folder") && Contains("cannot be written"));
     CHECK(fs::is_empty(dir.work / "locked"));
 }
 
