@@ -17,8 +17,9 @@
 // Intensity (LM-63-2002 section 3.15 and 3.21): I = candela value x candela multiplier x ballast
 // factor, in cd, and for LM-63-1986 and -1991 files also x their ballast-lamp photometric factor
 // (the IES's definition: the ratio of the luminaire's lumen output with the given ballast and
-// lamp to that with those photometered; Radiance's ies2rad multiplies it too). From 1995 on the
-// field is "future use" and not applied.
+// lamp to that with those photometered; Radiance's ies2rad multiplies it too; 0 or less reads as
+// 1, as writers that did not know it put 0). From 1995 on the field is "future use" and not
+// applied.
 // Bad input is an InputError "<file>: <problem>" (with "line N" where a value is at fault).
 #pragma once
 

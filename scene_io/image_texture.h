@@ -11,8 +11,9 @@
 // coefficients per texel.
 //
 // MIP map: the linear RGB image (after decoding and the factor) is box-filtered into a pyramid
-// by picture_io/image_pyramid.h (OpenImageIO's ImageBufAlgo::resize): level k + 1 is half of
-// level k in each dimension, each texel the mean of the 2 x 2 texels below it, down to 1 x 1.
+// by picture_io/image_pyramid.h: level k + 1 is half of level k in each dimension (rounded
+// down), each texel the area mean of what it covers below (the 2 x 2 texels below it where a
+// side halves exactly), down to 1 x 1.
 // Every level's texels are uplifted like level 0's (one fit per distinct colour over all levels:
 // at most 4/3 of level 0's texels). A level's spectrum is therefore the uplift of the mean RGB,
 // which has exactly the mean's colour under D65 but is not the mean of the level-0 spectra (the

@@ -41,10 +41,14 @@ void Converter::texture(const PbrtStatement& st) {
         std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
         // As pbrt-v4's Image::Read: only PNG follows "encoding" (default sRGB); EXR, PFM and HDR
         // are linear and the formats it reads through stb_image (JPEG, TGA, BMP, ...) sRGB,
-        // whatever the parameter says.
+        // whatever the parameter says. Formats pbrt-v4 cannot read (TIFF, ...) follow it,
+        // linear by default.
         const bool linear_format = ext == ".exr" || ext == ".pfm" || ext == ".hdr";
-        const std::string stated = p.getString("encoding", "sRGB");
-        std::string encoding = ext == ".png" ? stated : linear_format ? "linear" : "sRGB";
+        const bool stb_format = ext == ".jpg" || ext == ".jpeg" || ext == ".tga" || ext == ".bmp" ||
+                                ext == ".gif" || ext == ".psd" || ext == ".pnm" || ext == ".ppm" ||
+                                ext == ".pgm" || ext == ".pic";
+        const std::string stated = p.getString("encoding", ext == ".png" ? "sRGB" : "linear");
+        std::string encoding = linear_format ? "linear" : stb_format ? "sRGB" : stated;
         if (encoding != "sRGB" && encoding != "linear") {
             unsupported("texture encoding", st.loc,
                         "Texture encoding \"" + encoding + "\" (sRGB or linear only)");

@@ -95,7 +95,7 @@ std::optional<json> Converter::rectangleOf(const Vec3& o, const Vec3& eu, const 
 void Converter::triangles(Params& p, const PbrtStatement& st, const GraphicsState& g,
                           const PbrtMatrix& m, std::vector<Vec3> P, std::vector<int> idx,
                           std::vector<double> uv, std::vector<Vec3> N,
-                          const PbrtLocation* instance_loc) {
+                          const PbrtLocation* instance_loc, size_t triangles_per_light) {
     if (uv.empty() && materialIsTextured(g)) {
         // pbrt-v4 gives a triangle without uv the uv (0, 0), (1, 0), (1, 1) at its vertices in
         // their given order (shapes.h, Triangle::InteractionFromIntersection): a texture maps
@@ -131,6 +131,11 @@ void Converter::triangles(Params& p, const PbrtStatement& st, const GraphicsStat
     const size_t ntri = idx.size() / 3;
     std::vector<double> areas(ntri);
     for (size_t t = 0; t < ntri; ++t) areas[t] = 0.5 * length(faceNormal(t));
+    // pbrt-v4 makes one light per shape, each with the full `power`: per triangle of a
+    // trianglemesh, per bilinear patch (two triangles here, triangles_per_light = 2).
+    const size_t k = std::max<size_t>(1, triangles_per_light);
+    std::vector<double> light_areas(ntri / k, 0.0);
+    for (size_t t = 0; t < light_areas.size() * k; ++t) light_areas[t / k] += areas[t];
     // A quad of two triangles that is a parallelogram: Candela's rectangle (exact, and
     // sampled as a rectangle), unless its UVs matter (a textured material).
     const bool textured = materialIsTextured(g);
@@ -147,8 +152,8 @@ void Converter::triangles(Params& p, const PbrtStatement& st, const GraphicsStat
             const double size = std::max({length(s1 - px), length(s2 - px), 1e-300});
             if (length(px + py - s1 - s2) <= 1e-9 * size && dot(n0, n1) > 0) {
                 if (auto r = rectangleOf(px, s1 - px, s2 - px, n0)) {
-                    // pbrt's area light power is per triangle: each has half the area.
-                    addShape(*r, g, st, areas[0], instance_loc);
+                    // A trianglemesh's power is per triangle: each has half the area.
+                    addShape(*r, g, st, light_areas[0], instance_loc);
                     return;
                 }
             }
@@ -187,16 +192,21 @@ void Converter::triangles(Params& p, const PbrtStatement& st, const GraphicsStat
         return mesh;
     };
     bool equal_areas = true;
-    for (size_t t = 1; t < ntri; ++t)
-        equal_areas = equal_areas && std::abs(areas[t] - areas[0]) <= 1e-9 * areas[0];
-    const bool per_triangle = g.area_light && hasPower(*g.area_light) && !equal_areas;
-    if (per_triangle) {
-        for (size_t t = 0; t < ntri; ++t) addShape(meshJson({t}), g, st, areas[t], instance_loc);
+    for (size_t q = 1; q < light_areas.size(); ++q)
+        equal_areas =
+            equal_areas && std::abs(light_areas[q] - light_areas[0]) <= 1e-9 * light_areas[0];
+    const bool per_light = g.area_light && hasPower(*g.area_light) && !equal_areas;
+    if (per_light) {
+        for (size_t q = 0; q < light_areas.size(); ++q) {
+            std::vector<size_t> group;
+            for (size_t t = q * k; t < q * k + k; ++t) group.push_back(t);
+            addShape(meshJson(group), g, st, light_areas[q], instance_loc);
+        }
         return;
     }
     std::vector<size_t> all(ntri);
     for (size_t t = 0; t < ntri; ++t) all[t] = t;
-    addShape(meshJson(all), g, st, ntri ? areas[0] : 1.0, instance_loc);
+    addShape(meshJson(all), g, st, light_areas.empty() ? 1.0 : light_areas[0], instance_loc);
     (void)p;
 }
 
@@ -302,11 +312,11 @@ void Converter::shape(const PbrtStatement& st, const GraphicsState& g, const Pbr
                 std::vector<Vec3> corners = {P[i00], P[i10], P[i01], P[i11]}, corner_normals;
                 if (!N.empty()) corner_normals = {N[i00], N[i10], N[i01], N[i11]};
                 triangles(p, st, state, m, corners, {0, 1, 3, 0, 3, 2}, {0, 0, 1, 0, 0, 1, 1, 1},
-                          corner_normals, instance_loc);
+                          corner_normals, instance_loc, 2);
                 continue;
             }
             std::vector<int> tri = {i00, i10, i11, i00, i11, i01};
-            triangles(p, st, state, m, P, tri, uv, N, instance_loc);
+            triangles(p, st, state, m, P, tri, uv, N, instance_loc, 2);
         }
     } else if (type == "plymesh") {
         const std::string file = p.getString("filename", "");
@@ -343,6 +353,14 @@ void Converter::shape(const PbrtStatement& st, const GraphicsState& g, const Pbr
                     uv[2 * idx[k] + 1] = mesh.corner_uv[2 * k + 1];
                 }
             }
+            // pbrt-v4 reads a PLY's quads as bilinear patches with their own default uv; the
+            // mesh reader has triangulated them, so that is not reproduced: refused at load, as
+            // a textured mesh without texture coordinates is.
+            if (uv.empty() && materialIsTextured(state))
+                fail(st.loc, p.what() + ": \"" + file +
+                                 "\" has no texture coordinates, and the "
+                                 "material is textured (pbrt-v4's default uv of PLY faces is not "
+                                 "reproduced)");
             triangles(p, st, state, m, P, idx, uv, N, instance_loc);
             return;
         }

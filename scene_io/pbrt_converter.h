@@ -238,7 +238,8 @@ class Converter {
                                            const Vec3& want_normal);
     void triangles(Params& p, const PbrtStatement& st, const GraphicsState& g, const PbrtMatrix& m,
                    std::vector<Vec3> P, std::vector<int> idx, std::vector<double> uv,
-                   std::vector<Vec3> N, const PbrtLocation* instance_loc);
+                   std::vector<Vec3> N, const PbrtLocation* instance_loc,
+                   size_t triangles_per_light = 1);
     static bool hasPower(const PbrtStatement& st);
     bool materialIsTextured(const GraphicsState& g) const;
     void shape(const PbrtStatement& st, const GraphicsState& g, const PbrtMatrix& m,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -254,11 +255,14 @@ void Converter::finishCamera() {
     // A frame aspect other than the film's stretches pbrt-v4's pixels; Candela's are square.
     const double aspect = film_width_ / film_height_;
     const double frame_aspect = p.getFloat("frameaspectratio", aspect);
-    if (std::abs(frame_aspect - aspect) > 1e-6 * aspect)
-        unsupported("frameaspectratio", st.loc,
-                    "Camera frameaspectratio " + std::to_string(frame_aspect) +
-                        " other than the film's " + std::to_string(aspect) + " (non-square pixels)",
-                    "the film's used");
+    // (To 1e-4: exporters round 16:9 to 1.77778.)
+    if (std::abs(frame_aspect - aspect) > 1e-4 * aspect) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "Camera frameaspectratio %g other than the film's %g (non-square pixels)",
+                      frame_aspect, aspect);
+        unsupported("frameaspectratio", st.loc, text, "the film's used");
+    }
     if (p.getFloat("lensradius", 0) > 0)
         unsupported("lensradius", st.loc, "Camera lensradius (depth of field)");
     p.findTyped("focaldistance", {"float"});

@@ -267,9 +267,8 @@ TEST_CASE("the ballast-lamp photometric factor of 1986 and 1991 files multiplies
     CHECK(parseIesText(file("IESNA91\n"), "b.ies").intensityFactor() == Approx(2.0 * 0.8 * 0.9));
     CHECK(parseIesText(file("IESNA:LM-63-1995\n"), "c.ies").intensityFactor() == Approx(2.0 * 0.8));
     CHECK(parseIesText(file("IESNA:LM-63-2002\n"), "d.ies").intensityFactor() == Approx(2.0 * 0.8));
-    // In the old formats it is a factor, so it must be positive.
+    // 0 (what writers that did not know the field put there) reads as no factor, not as a black
+    // lamp.
     const std::string zero = "TILT=NONE\n1 -1 2.0 1 1 1 2 0 0 0\n0.8 0 30\n0\n0\n100\n";
-    CHECK_THROWS_WITH(parseIesText(zero, "z.ies"),
-                      Catch::Contains("z.ies") &&
-                          Catch::Contains("ballast-lamp photometric factor must be positive"));
+    CHECK(parseIesText(zero, "z.ies").intensityFactor() == Approx(2.0 * 0.8));
 }

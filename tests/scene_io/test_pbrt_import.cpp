@@ -13,6 +13,7 @@
 #include "scene_io/pbrt_parser.h"
 #include "scene_io/pbrt_scene.h"
 #include "scene_io/scene_loader.h"
+#include "spectral/constants.h"
 #include "spectral/error.h"
 #include "spectral/named_spectra.h"
 #include "support/scratch_dir.h"
@@ -159,6 +160,9 @@ TEST_CASE("pbrt import: a texture's encoding is read as pbrt-v4 reads it, by the
     CHECK(encodingOf("pbrt-v4_cornell_spectral.exr", "") == "linear");
     CHECK(encodingOf("pbrt-v4_cornell_spectral.exr", "sRGB") == "linear");
     CHECK(encodingOf("../checker64.jpg", "linear") == "sRGB");
+    // TIFF, which pbrt-v4 cannot read: the parameter holds, linear by default.
+    CHECK(encodingOf("grey_float.tif", "") == "linear");
+    CHECK(encodingOf("grey_float.tif", "sRGB") == "sRGB");
 }
 
 TEST_CASE("pbrt import: a frame aspect ratio other than the film's is reported, not dropped",
@@ -174,8 +178,12 @@ TEST_CASE("pbrt import: a frame aspect ratio other than the film's is reported, 
     };
     const PbrtImport square = camera(" \"float frameaspectratio\" 1");
     REQUIRE(square.warnings.size() == 1);
-    CHECK(square.warnings[0].find("frameaspectratio 1.000000 other than the film's 2.000000") !=
+    CHECK(square.warnings[0].find("frameaspectratio 1 other than the film's 2") !=
           std::string::npos);
+    // Rounded as exporters write 16:9 (1.77778 for 1.777...): the film's, no report.
+    CHECK(importText("Camera \"perspective\" \"float frameaspectratio\" 1.77778\nFilm \"rgb\" "
+                     "\"integer xresolution\" 1920 \"integer yresolution\" 1080\nWorldBegin\n")
+              .warnings.empty());
     CHECK(square.scene["camera"]["fov_deg"].get<double>() == Approx(56.3736).epsilon(1e-5));
     const PbrtImport same = camera(" \"float frameaspectratio\" 2");
     CHECK(same.warnings.empty());
@@ -222,6 +230,32 @@ TEST_CASE("pbrt import: textured shapes without uv take pbrt-v4's default uv", "
               Approx(quad["positions"][3 * k].get<double>() / 2));
         CHECK(quad["uv"][2 * k + 1].get<double>() ==
               Approx(quad["positions"][3 * k + 1].get<double>()));
+    }
+    // With an area light's power: one light per patch (pbrt-v4), L = 10 / (pi 2 m2), as the
+    // untextured patch, not one per triangle of it (twice that).
+    const std::string emitting =
+        "AreaLightSource \"diffuse\" \"float power\" 10\n"
+        "Shape \"bilinearmesh\" \"point3 P\" [0 0 0 2 0 0 0 1 0 2 1 0] "
+        "\"integer indices\" [0 1 2 3]\n";
+    for (const std::string& text : {textured + emitting, "WorldBegin\n" + emitting}) {
+        const PbrtImport got = importText(text);
+        const json& e = got.scene["shapes"][0]["emission"];
+        CHECK(e["radiance"]["value"].get<double>() == Approx(10 / (kPi * 2)).epsilon(1e-12));
+    }
+    // An emitting PLY without uv under a texture: pbrt-v4 reads its quads as patches with their
+    // own uv, which is not reproduced (refused, naming the file).
+    {
+        const fs::path ply = test::processScratchDir("candela-test-pbrt-ply") / "nouv.ply";
+        std::ofstream(ply)
+            << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+               "property float y\nproperty float z\nelement face 1\nproperty list "
+               "uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+        CHECK(errorOf([&] {
+                  importText(textured +
+                             "AreaLightSource \"diffuse\" \"float power\" 1\n"
+                             "Shape \"plymesh\" \"string filename\" \"" +
+                             ply.string() + "\"\n");
+              }).find("nouv.ply\" has no texture coordinates") != std::string::npos);
     }
     // Untextured, the patch is still Candela's exact rectangle.
     const PbrtImport plain = importText(
