@@ -1,5 +1,6 @@
 #include "scene_io/scene_environment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -165,6 +166,12 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
                      "illuminance");
         factor = amount.value / per_unit;
     }
+    // Its brightest pixel, as D65 at its largest component (the uplift of a saturated colour
+    // peaks within a small factor of that; the limit is 13 orders of magnitude below float's).
+    float brightest = 0;
+    for (float v : image.rgb) brightest = std::max(brightest, v);
+    checkSpectralAmount(ctx, namedSpectrum("D65").scaled(factor * brightest), at.key(key),
+                        "W/m2/sr/nm", min_nm, max_nm);
     return std::make_unique<EnvironmentLight>(std::move(image), mapping, frame, factor, min_nm,
                                               max_nm);
 }

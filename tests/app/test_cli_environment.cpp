@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <vector>
 
 #include "cli_harness.h"
@@ -100,5 +101,26 @@ TEST_CASE("environment light via the CLI: a malformed chromaticities attribute e
     CHECK(bad.err.find("scene.json:6: lights[0].file") != std::string::npos);
     CHECK(bad.err.find("six.exr") != std::string::npos);
     CHECK(bad.err.find("\"chromaticities\" attribute has 6 numbers") != std::string::npos);
+    CHECK(listing(dir.work) == before);
+}
+
+TEST_CASE("environment light via the CLI: a map too bright for single-precision spectra exits 2",
+          "[cli]") {
+    // 1e40 cd/m2 on its pixels overflowed into infinite pixels; the limit is 1e25 W/m2/sr/nm.
+    TempDir dir;
+    writeWhitePfm(dir.work / "sky.pfm");
+    writeScene(dir.work / "scene.json", "sky.pfm");
+    std::ifstream in(dir.work / "scene.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string scene = text.str();
+    scene.replace(scene.find("\"value\": 100"), 12, "\"value\": 1e40");
+    std::ofstream(dir.work / "scene.json") << scene;
+    const std::set<std::string> before = listing(dir.work);
+    const Run r = cli("render scene.json --quiet", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("scene.json:7: lights[0].radiance") != std::string::npos);
+    CHECK(r.err.find("single-precision") != std::string::npos);
     CHECK(listing(dir.work) == before);
 }
