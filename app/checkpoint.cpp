@@ -91,6 +91,7 @@ std::string fileHash(const std::string& path) {
 
 void writeCheckpoint(const std::string& path, const Checkpoint& c) {
     AtomicFile out(path);
+    errno = 0;  // the reason a failed write leaves, not an older one
     {
         std::ofstream f(out.tempPath(), std::ios::binary);
         const std::string header = headerText(c);

@@ -46,6 +46,14 @@ void printVerdict(const MpiWorld::Verdict& v) {
     std::cerr << v.message << "\n";
 }
 
+// A rank that cannot go on joins the agreement with its error (code, message) so that the others
+// do not wait for it; the job's exit code is the verdict's.
+int failInAgreement(int code, const std::string& message) {
+    const MpiWorld::Verdict v = MpiWorld::agree(code, message);
+    printVerdict(v);
+    return v.code;
+}
+
 }  // namespace
 
 std::function<std::string(const std::string&)> greaterThan(double bound) {
@@ -111,8 +119,7 @@ int runCandela(int argc, char** argv) {
                     },
                     "", "nonempty");
             // And every number an option takes is finite (`convert --exposure nan` wrote NaN
-            // pixels,
-            // `--time-limit inf` was taken as no limit).
+            // pixels, `--time-limit inf` was taken as no limit).
             if (option->get_type_name().rfind("FLOAT", 0) == 0)
                 option->check(
                     [](const std::string& text) {
@@ -134,11 +141,7 @@ int runCandela(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        if (MpiWorld::agreementPending()) {
-            const MpiWorld::Verdict v = MpiWorld::agree(2, e.what());
-            printVerdict(v);
-            return v.code;
-        }
+        if (MpiWorld::agreementPending()) return failInAgreement(2, e.what());
         std::cerr << "candela: " << e.what() << "\n";
         return 2;
     }
@@ -148,11 +151,7 @@ int runCandela(int argc, char** argv) {
     // forever), and rank 0 prints the failure once. An error after they began to work together
     // ends them all.
     auto fail = [](const char* kind, const char* what, int code) {
-        if (MpiWorld::agreementPending()) {
-            const MpiWorld::Verdict v = MpiWorld::agree(code, std::string(kind) + what);
-            printVerdict(v);
-            return v.code;
-        }
+        if (MpiWorld::agreementPending()) return failInAgreement(code, std::string(kind) + what);
         const bool collective = MpiWorld::inCollectivePhase();
         if (MpiWorld::isRoot() || collective) {
             std::cerr << "candela: ";
@@ -171,14 +170,10 @@ int runCandela(int argc, char** argv) {
                 const int code = run();
                 // A render or measure that ended without meeting the other ranks (a path that
                 // returns early) must still release them.
-                if (MpiWorld::agreementPending()) {
-                    const MpiWorld::Verdict v =
-                        MpiWorld::agree(1,
-                                        "failed: internal: the command ended before its ranks "
-                                        "started together");
-                    printVerdict(v);
-                    return v.code;
-                }
+                if (MpiWorld::agreementPending())
+                    return failInAgreement(1,
+                                           "failed: internal: the command ended before its ranks "
+                                           "started together");
                 return code;
             }
     } catch (const RanksDisagree& e) {

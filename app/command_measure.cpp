@@ -38,9 +38,7 @@ int runMeasure(const MeasureCommand& cmd) {
     ProgressiveResult run =
         runProgressive(scene, cmd.run, cmd.progressive, false, true, cmd.run.quiet);
     if (!MpiWorld::isRoot()) return 0;  // rank 0 prints
-    const std::string stopped = run.stop_signal    ? stopSignalName(run.stop_signal)
-                                : run.time_limited ? "time limit"
-                                                   : "";
+    const std::string stopped = stopReason(run);
     std::cout << partialSensorsJson(run.sensors, spp, run.pass, run.passes, stopped,
                                     filmMetadata(scene, cmd.run, spp))
                      .dump(1)

@@ -103,9 +103,7 @@ int runRender(const RenderCommand& cmd) {
     if (!MpiWorld::isRoot()) return 0;  // rank 0 writes every output
     const RenderStats& stats = run.stats;
     std::vector<SensorResult>& sensors = run.sensors;
-    const std::string stopped = run.stop_signal    ? stopSignalName(run.stop_signal)
-                                : run.time_limited ? "time limit"
-                                                   : "";
+    const std::string stopped = stopReason(run);
 
     std::optional<SpectralImage> image;
     std::optional<Rgb8Image> picture, falsecolor;

@@ -1,7 +1,5 @@
 #include "app/progressive_run.h"
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -56,8 +54,10 @@ std::map<std::string, std::string> runIdentity(const LoadedScene& s, const RunOv
     // maps): a mesh edited between a checkpoint and its resume, or different on one MPI node,
     // would mix other samples in.
     std::set<std::string> input_hashes;
-    for (const InputFileRead& in : inputFilesRead()) input_hashes.insert(fileHash(in.path));
-    input_hashes.erase(id["scene_hash"]);
+    std::error_code ec;
+    for (const InputFileRead& in : inputFilesRead())
+        if (!std::filesystem::equivalent(in.path, s.path, ec))  // hashed just above
+            input_hashes.insert(fileHash(in.path));
     std::string all;
     for (const std::string& h : input_hashes) all += h;
     id["input_files"] = input_hashes.empty()
@@ -80,8 +80,8 @@ std::map<std::string, std::string> runIdentity(const LoadedScene& s, const RunOv
     // used the CIE 5 nm summation holds lights of other sizes.
     id["light_amounts"] = "integrals on the 1 nm grid";
     const PathSettings path = pathSettings(s);
-    id["roulette"] = "below throughput " + number(path.roulette_throughput) + " from bounce " +
-                     std::to_string(path.roulette_depth) + ", survival 0.95 at most from bounce " +
+    id["roulette"] = "below throughput " + number(path.roulette_throughput) + " from depth " +
+                     std::to_string(path.roulette_depth) + ", above it survival 0.95 from depth " +
                      std::to_string(path.lossless_roulette_depth);
     id["max_depth"] = std::to_string(s.max_depth);
     id["wavelengths_per_sample"] = std::to_string(s.spectral.wavelengths_per_sample);
@@ -111,6 +111,10 @@ std::vector<Id> ownedBy(size_t count, int rank, int ranks) {
 }
 
 }  // namespace
+
+std::string stopReason(const ProgressiveResult& run) {
+    return run.stop_signal ? stopSignalName(run.stop_signal) : run.time_limited ? "time limit" : "";
+}
 
 void addProgressiveOptions(CLI::App* sub, ProgressiveOptions& o) {
     sub->add_option("--time-limit", o.time_limit_s,
@@ -151,19 +155,6 @@ void validateProgressiveOptions(const ProgressiveOptions& o) {
     if (!(o.checkpoint_every_s > 0))
         throw InputError("--checkpoint-every must be > 0 seconds, got " +
                          number(o.checkpoint_every_s));
-    if (!o.checkpoint.empty()) {
-        namespace fs = std::filesystem;
-        fs::path dir = fs::absolute(o.checkpoint).parent_path();
-        std::error_code ec;
-        if (!fs::is_directory(dir, ec))
-            throw InputError("--checkpoint " + o.checkpoint + ": folder " + dir.string() +
-                             " does not exist");
-        if (::access(dir.c_str(), W_OK) != 0)
-            throw InputError("--checkpoint " + o.checkpoint + ": folder " + dir.string() +
-                             " cannot be written");
-        if (fs::is_directory(o.checkpoint, ec))
-            throw InputError("--checkpoint " + o.checkpoint + ": is a folder, not a file");
-    }
 }
 
 ProgressiveResult runProgressive(const LoadedScene& s, const RunOverrides& run,
@@ -199,7 +190,12 @@ ProgressiveResult runProgressive(const LoadedScene& s, const RunOverrides& run,
     }
     const PassPlan plan =
         PassPlan::forMaxSpp(std::max(with_camera ? spp : 0, sensors ? sensors->maxSpp() : 0));
-    const auto identity = runIdentity(s, run, with_camera, sensors ? &*sensors : nullptr, spp, plan);
+    // What a checkpoint records and the ranks compare; it reads every input file again (to hash
+    // it), so only when a checkpoint, a resume or other ranks use it.
+    const bool identity_used = !options.checkpoint.empty() || !options.resume.empty() || ranks > 1;
+    const auto identity =
+        identity_used ? runIdentity(s, run, with_camera, sensors ? &*sensors : nullptr, spp, plan)
+                      : std::map<std::string, std::string>{};
     const std::vector<int> all_tiles = image ? allTiles(*image) : std::vector<int>{};
     const std::vector<size_t> all_jobs = sensors ? allJobs(*sensors) : std::vector<size_t>{};
     const std::vector<int> my_tiles = ownedBy<int>(all_tiles.size(), rank, ranks);

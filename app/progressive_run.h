@@ -42,14 +42,18 @@ struct ProgressiveResult {
     double communication_s = 0;
 };
 
-// Checks the options (InputError for a time limit or interval <= 0, a checkpoint folder that
-// does not exist or cannot be written) before any work.
+// Checks the options (InputError for a time limit or interval <= 0) before any work. The
+// checkpoint file is an output: render and measure check it with checkOutputTargets.
 void validateProgressiveOptions(const ProgressiveOptions& options);
 
 // camera: render the camera (the scene must have one); sensors: evaluate the sensors.
 ProgressiveResult runProgressive(const LoadedScene& scene, const RunOverrides& run,
                                  const ProgressiveOptions& options, bool camera, bool sensors,
                                  bool quiet);
+
+// Why the run ended early, as the outputs' stoppedEarly says it: "SIGINT", "SIGTERM", "SIGUSR1",
+// "time limit", or "" for a finished run.
+std::string stopReason(const ProgressiveResult& run);
 
 // --time-limit, --checkpoint, --checkpoint-every, --resume on a sub-command.
 void addProgressiveOptions(CLI::App* sub, ProgressiveOptions& options);

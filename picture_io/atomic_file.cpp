@@ -20,8 +20,6 @@ namespace candela {
 
 namespace fs = std::filesystem;
 
-namespace {}  // namespace
-
 const std::string& temporaryHostTag() {
     static const std::string tag = [] {
         char buffer[256] = {};

@@ -76,8 +76,8 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
                   {"type", "file", "mapping", "up", "rotate_deg", "matrix", "radiance",
                    "illuminance", "clamp_negative"});
     const JsonLoc file_at = at.key("file");
-    const std::string file = ctx.string(ctx.require(v, at, "file"), file_at);
-    if (file.empty()) ctx.fail(file_at, "an empty file name");
+    const std::string file = ctx.string(ctx.require(v, at, "file"), file_at);  // as written
+    const std::string path = ctx.filePath(v["file"], file_at);
     EnvironmentMapping mapping = EnvironmentMapping::LatLong;
     if (auto* m = ctx.find(v, "mapping")) {
         const std::string name = ctx.string(*m, at.key("mapping"));
@@ -112,7 +112,6 @@ std::unique_ptr<EnvironmentLight> parseEnvironmentLight(const SceneContext& ctx,
     if (!by_radiance && unitKind(q, amount.unit) == UnitKind::Spectral)
         ctx.fail(at.key(key).key("unit"), "illuminance of a map takes lx or W/m2");
 
-    const std::string path = ctx.resolvePath(file);
     EnvironmentImage image;
     std::string converted_from;  // the file's primaries when its RGB was converted to Rec.709
     try {

@@ -171,22 +171,6 @@ void checkSpectralAmount(const SceneContext& ctx, const Spectrum& s, const JsonL
     ctx.fail(at, text);
 }
 
-namespace {
-const char* spectralUnit(RadiometricQuantity q) {
-    switch (q) {
-        case RadiometricQuantity::Flux:
-            return "W/nm";
-        case RadiometricQuantity::Intensity:
-            return "W/sr/nm";
-        case RadiometricQuantity::Irradiance:
-            return "W/m2/nm";
-        case RadiometricQuantity::Radiance:
-            return "W/m2/sr/nm";
-    }
-    return "";
-}
-}  // namespace
-
 Spectrum lightAmountSpectrum(const SceneContext& ctx, const Spectrum& shape, RadiometricQuantity q,
                              const Amount& amount, const JsonLoc& amount_at, double min_nm,
                              double max_nm, const SpectrumOverride* override_spectrum) {
@@ -196,7 +180,7 @@ Spectrum lightAmountSpectrum(const SceneContext& ctx, const Spectrum& shape, Rad
     } catch (const InputError& e) {
         ctx.fail(amount_at, e.what());
     }
-    checkSpectralAmount(ctx, s, amount_at, spectralUnit(q), min_nm, max_nm);
+    checkSpectralAmount(ctx, s, amount_at, unitsOf(q).spectral, min_nm, max_nm);
     if (!override_spectrum) return s;
     // The replacement keeps the chosen amount of the light as written (W, lm, melanopic, PPF).
     const Spectrum& o = override_spectrum->shape;
@@ -211,7 +195,7 @@ Spectrum lightAmountSpectrum(const SceneContext& ctx, const Spectrum& shape, Rad
                                 equalAmountName(equal) + ")");
     }
     const Spectrum replaced = o.scaled(target / current);
-    checkSpectralAmount(ctx, replaced, amount_at, spectralUnit(q), min_nm, max_nm);
+    checkSpectralAmount(ctx, replaced, amount_at, unitsOf(q).spectral, min_nm, max_nm);
     return replaced;
 }
 

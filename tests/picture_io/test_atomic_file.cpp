@@ -71,8 +71,14 @@ TEST_CASE("the host tag is short and file-name safe, so long output names keep t
     CHECK_FALSE(tag.empty());
     CHECK(tag.size() <= 16);
     for (char c : tag) CHECK((std::isalnum(static_cast<unsigned char>(c)) || c == '-'));
-    // "." name "." tag "." pid "." counter ".tmp" with 10-digit pid and counter.
-    CHECK(longestTemporaryName("x.exr") == 1 + 5 + 1 + tag.size() + 1 + 10 + 1 + 10 + 4);
+    // The bound covers the name an AtomicFile really makes, and leaves a 255-byte file system
+    // room for names of 200 bytes.
+    const fs::path dir = test::processScratchDir("candela-test-atomic") / "tag";
+    fs::create_directories(dir);
+    AtomicFile file(dir / "x.exr");
+    CHECK(file.tempPath().filename().string().size() <= longestTemporaryName("x.exr"));
+    CHECK(file.tempPath().filename().string().find(tag) != std::string::npos);
+    CHECK(longestTemporaryName(std::string(200, 'a')) <= 255);
 }
 
 TEST_CASE("a signal's cleanup unlinks the temporaries being written, never a finished file",
